@@ -1,0 +1,46 @@
+// AffordanceMetric: scores a contact combination before acting (paper Sec. III-C).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "softafford/types.hpp"
+
+namespace softafford {
+
+/// The displacements allowed at one contact, G(q_c): the ball ||u|| <= radius intersected
+/// with the half-spaces n_k . u <= 0 (e.g. n = [-1, 0] allows only x >= 0 on a right edge
+/// when written as -x <= 0). Vectors of size d.
+struct ActionSet {
+  double radius = 0.0;  ///< m
+  std::vector<Vector> halfspace_normals;
+};
+
+/// What a metric sees of one candidate combination psi = {contact_1..contact_l}.
+/// Sizes: d dimension, e markers, l contacts, o feature components.
+struct AffordanceQuery {
+  int dimension = 2;
+  std::vector<int> contact_nodes;        ///< model node of each contact (for reports)
+  std::vector<Matrix> marker_jacobians;  ///< per contact j: d s / d u_j, (d*e) x d
+  std::vector<ActionSet> action_sets;    ///< per contact
+  Matrix dkappa_ds;                      ///< o x (d*e)
+  Vector kappa;                          ///< current features (o)
+  Vector kappa_target;                   ///< kappa* (o)
+  Vector weights;                        ///< diagonal of Q (o)
+};
+
+struct AffordanceScore {
+  double score = 0.0;  ///< larger is better; the metric's own unit (documented by it)
+  std::string detail;  ///< e.g. "area=..., vertices=..."
+};
+
+class AffordanceMetric {
+ public:
+  virtual ~AffordanceMetric() = default;
+  /// Scores one combination. Throws RuntimeFault on a degenerate query it cannot score.
+  virtual AffordanceScore score(const AffordanceQuery& query) const = 0;
+  /// The unit of score() for reports, e.g. "m^2" or "loss units".
+  virtual std::string unit() const = 0;
+};
+
+}  // namespace softafford

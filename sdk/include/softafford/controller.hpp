@@ -1,0 +1,72 @@
+// Controller: chooses this step's contact displacements.
+//
+// Model-free controllers (requiresModel() == false) get no model: ControlInput::model is
+// null, and they must work from markers, features and their own memory alone. Model-based
+// controllers get the pipeline's DeformationModel, already stepped with every action that
+// was applied, so its state mirrors the commanded motion; they may query its Jacobians,
+// strains and VJPs, but must not step it.
+//
+// The core's safety filter clamps and checks whatever a controller returns; controllers
+// should still honour `limits` themselves (an MPC constrains on them).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "softafford/strain.hpp"
+#include "softafford/types.hpp"
+
+namespace softafford {
+
+class DeformationModel;
+
+struct ControlLimits {
+  double max_action_norm = 0.0;        ///< per contact per step, m (Euclidean norm)
+  std::optional<StrainLimit> strain;   ///< per-element strain bounds, if the task sets them
+};
+
+/// Everything a controller may use in one step. Sizes: d dimension, e markers, l contacts,
+/// o feature components.
+struct ControlInput {
+  int step = 0;       ///< 0-based control step
+  double time = 0.0;  ///< s since start
+  double dt = 0.0;    ///< control period, s
+  int dimension = 2;
+  int contact_count = 0;
+
+  Vector markers;                  ///< measured marker positions s (d*e, m); an invalid
+                                   ///< marker holds its last valid value
+  std::vector<bool> marker_valid;  ///< e entries; false: not seen in this frame
+  Vector kappa;                    ///< features from the measured markers (o)
+  Vector kappa_target;             ///< kappa* (o)
+  Vector weights;                  ///< diagonal of Q (o)
+  Matrix dkappa_ds;                ///< o x (d*e) at the measured markers
+  double loss = 0.0;               ///< 1/2 (kappa - kappa*)^T Q (kappa - kappa*)
+  Vector contact_positions;        ///< current tool positions (d*l, m)
+  Vector previous_action;          ///< the action applied in the last step (d*l, m)
+  ControlLimits limits;
+
+  DeformationModel* model = nullptr;  ///< null for model-free controllers or no model
+
+  /// dL/ds = (kappa - kappa*)^T Q dkappa/ds, as a column vector (d*e).
+  Vector lossGradientMarkers() const;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// True if the controller needs ControlInput::model (the pipeline must then have one).
+  virtual bool requiresModel() const = 0;
+  /// Called once before the first step, and again if the run restarts.
+  virtual void reset(int dimension, int contact_count, int marker_count) {
+    (void)dimension, (void)contact_count, (void)marker_count;
+  }
+  /// This step's displacement of each contact (d*l, m). Throws RuntimeFault when it cannot
+  /// produce one (e.g. its solver failed); the run then stops all actuators.
+  virtual Vector computeAction(const ControlInput& input) = 0;
+  /// A one-line status of the last step for the log (solver iterations, ...); may be empty.
+  virtual std::string lastStatus() const { return {}; }
+};
+
+}  // namespace softafford

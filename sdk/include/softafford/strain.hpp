@@ -1,0 +1,28 @@
+// Per-element strain measures shared by models, worlds and controllers.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace softafford {
+
+/// Scalar strain per element, from the deformation gradient F (for triangles in 3D, F is the
+/// 3x2 map from the element's rest plane). All are 1 (area_ratio, max_stretch) or 0 (green)
+/// at rest.
+enum class StrainMeasure {
+  AreaRatio,   ///< det F: area (2D) or volume (3D) ratio; the authors' measure, limit 1.4
+  MaxStretch,  ///< largest singular value of F
+  Green,       ///< largest eigenvalue of E = (F^T F - I) / 2
+};
+
+const char* strainMeasureName(StrainMeasure m);  ///< "area_ratio", "max_stretch", "green"
+std::optional<StrainMeasure> strainMeasureFromName(const std::string& name);
+
+/// Bounds on a strain measure over every element: min <= strain_e <= max.
+struct StrainLimit {
+  StrainMeasure measure = StrainMeasure::AreaRatio;
+  double min = 0.0;
+  double max = 1.4;
+};
+
+}  // namespace softafford

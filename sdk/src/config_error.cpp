@@ -1,0 +1,32 @@
+#include "softafford/config_error.hpp"
+
+#include <numeric>
+
+namespace softafford {
+
+std::string Diagnostic::str() const {
+  std::string out = location.str() + ": error: ";
+  if (!key_path.empty()) out += key_path + " ";
+  if (!plugin.empty()) out += "(" + plugin + ")";
+  if (!key_path.empty() || !plugin.empty()) out += ": ";
+  return out + message;
+}
+
+namespace {
+std::string joinDiagnostics(const std::vector<Diagnostic>& diagnostics) {
+  std::string text;
+  for (const auto& d : diagnostics) {
+    if (!text.empty()) text += "\n";
+    text += d.str();
+  }
+  return text;
+}
+}  // namespace
+
+ConfigError::ConfigError(std::vector<Diagnostic> diagnostics)
+    : std::runtime_error(joinDiagnostics(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+ConfigError::ConfigError(Diagnostic diagnostic)
+    : ConfigError(std::vector<Diagnostic>{std::move(diagnostic)}) {}
+
+}  // namespace softafford
