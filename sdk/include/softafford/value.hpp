@@ -50,6 +50,12 @@ class Value {
   const SourceLocation& location() const { return location_; }
   const std::string& path() const { return path_; }
   void setLocation(SourceLocation loc) { location_ = std::move(loc); }
+  /// For a value stored in a map: where its key was written (unknown-key errors point
+  /// there); otherwise the same as location().
+  const SourceLocation& keyLocation() const {
+    return key_location_.line > 0 ? key_location_ : location_;
+  }
+  void setKeyLocation(SourceLocation loc) { key_location_ = std::move(loc); }
   void setPath(std::string path) { path_ = std::move(path); }
   /// Sets the path of this value and, recursively, of its children.
   void assignPaths(const std::string& root_path);
@@ -101,6 +107,7 @@ class Value {
   std::vector<Value> list_;
   MapEntries map_;
   SourceLocation location_;
+  SourceLocation key_location_;
   std::string path_;
 };
 
