@@ -6,9 +6,9 @@ namespace softafford {
 
 std::string Diagnostic::str() const {
   std::string out = location.str() + ": error: ";
-  if (!key_path.empty()) out += key_path + " ";
-  if (!plugin.empty()) out += "(" + plugin + ")";
-  if (!key_path.empty() || !plugin.empty()) out += ": ";
+  std::string subject = key_path;
+  if (!plugin.empty()) subject += (subject.empty() ? "(" : " (") + plugin + ")";
+  if (!subject.empty()) out += subject + ": ";
   return out + message;
 }
 
