@@ -1,0 +1,96 @@
+#include "jacobian_transpose.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "softafford/config_error.hpp"
+
+namespace softafford::jacobian_transpose {
+
+std::shared_ptr<const ParameterSchema> jacobianTransposeSchema() {
+  auto schema = std::make_shared<ParameterSchema>();
+  schema->real("gain").unit("1/s").defaultValue(1.0).greaterThan(0.0).doc(
+      "contact velocity per unit loss gradient: v = -gain * dL/dy (dL/dy in m for a "
+      "loss in m^2)");
+  schema->real("max_speed")
+      .unit("m/s")
+      .defaultValue(0.02)
+      .greaterThan(0.0)
+      .doc("per-contact speed bound; each step's action is clipped to max_speed * dt");
+  schema->choice("jacobian", {"static", "step"})
+      .defaultValue("static")
+      .doc(
+          "static: quasi-static equilibrium sensitivity; step: sensitivity of one implicit "
+          "step (paper eq. 15, inertia included)");
+  return schema;
+}
+
+namespace {
+
+JacobianTransposeOptions optionsFrom(const Value& params) {
+  JacobianTransposeOptions options;
+  options.gain = params.getReal("gain");
+  options.max_speed = params.getReal("max_speed");
+  options.mode = params.getString("jacobian") == "step" ? JacobianMode::Step : JacobianMode::Static;
+  return options;
+}
+
+}  // namespace
+
+JacobianTransposeController::JacobianTransposeController(const Value& params,
+                                                         const PluginContext& context)
+    : options_(optionsFrom(params)) {
+  (void)context;
+}
+
+JacobianTransposeController::JacobianTransposeController(JacobianTransposeOptions options)
+    : options_(options) {}
+
+Vector JacobianTransposeController::computeAction(const ControlInput& input) {
+  DeformationModel* model = input.model;
+  if (model == nullptr) throw RuntimeFault("jacobian_transpose: the pipeline gives no model");
+  const int d = input.dimension;
+  const Vector dL_ds = input.lossGradientMarkers();
+  const SparseMatrix& phi = model->markerMatrix();
+  if (phi.rows() != dL_ds.size())
+    throw RuntimeFault("jacobian_transpose: the model has " + std::to_string(phi.rows()) +
+                       " marker coordinates but the loss gradient has " +
+                       std::to_string(dL_ds.size()));
+  if (model->contactCount() * d != d * input.contact_count)
+    throw RuntimeFault("jacobian_transpose: the model drives " +
+                       std::to_string(model->contactCount()) + " contacts, the pipeline " +
+                       std::to_string(input.contact_count));
+
+  const Vector dL_dq = phi.transpose() * dL_ds;
+  Vector dL_da;
+  const SolveReport report = model->vectorJacobianProduct(options_.mode, dL_dq, dL_da);
+  if (!report.converged)
+    throw RuntimeFault(
+        "jacobian_transpose: the model's vector-Jacobian product did not "
+        "converge (" +
+        report.method + ", " + std::to_string(report.iterations) +
+        " iterations): " + report.message);
+  if (dL_da.size() != d * input.contact_count || !dL_da.allFinite())
+    throw RuntimeFault("jacobian_transpose: the model returned an invalid loss gradient");
+  last_gradient_ = dL_da;
+
+  double bound = options_.max_speed * input.dt;
+  if (input.limits.max_action_norm > 0.0) bound = std::min(bound, input.limits.max_action_norm);
+  Vector action = -options_.gain * input.dt * dL_da;
+  int clipped = 0;
+  for (int c = 0; c < input.contact_count; ++c) {
+    auto a_c = action.segment(d * c, d);
+    const double norm = a_c.norm();
+    if (norm > bound) {
+      a_c *= bound / norm;
+      ++clipped;
+    }
+  }
+  char text[160];
+  std::snprintf(text, sizeof(text), "|dL/da| %.3e m, %d/%d clipped to %.2e m, vjp %d it",
+                dL_da.norm(), clipped, input.contact_count, bound, report.iterations);
+  status_ = text;
+  return action;
+}
+
+}  // namespace softafford::jacobian_transpose

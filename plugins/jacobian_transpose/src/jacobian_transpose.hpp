@@ -1,0 +1,52 @@
+// The authors' gradient law for simple cases (setup.md "Gradient law"):
+//
+//   velocity of contact c:  v_c = -gain * dL/dy_c,   dL/dy = (Phi^T dL/ds)^T J
+//   action:                 a_c = v_c * dt, clipped to ||a_c|| <= max_speed * dt
+//
+// where J = dq/da is the model's deformation Jacobian (evaluated as one vector-Jacobian
+// product, paper eq. 15), Phi the model's marker matrix and dL/ds the loss gradient at the
+// measured markers. Units: L in m^2 (for distance-like features with unit weights), dL/dy in
+// m, gain in 1/s, so gain * dL/dy is a velocity (m/s). The per-contact bound is also capped by
+// the pipeline's ControlLimits::max_action_norm when that is set.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "softafford/controller.hpp"
+#include "softafford/deformation_model.hpp"
+#include "softafford/parameter_schema.hpp"
+#include "softafford/plugin_context.hpp"
+#include "softafford/value.hpp"
+
+namespace softafford::jacobian_transpose {
+
+struct JacobianTransposeOptions {
+  double gain = 1.0;        ///< 1/s
+  double max_speed = 0.02;  ///< m/s, per contact
+  JacobianMode mode = JacobianMode::Static;
+};
+
+std::shared_ptr<const ParameterSchema> jacobianTransposeSchema();
+
+class JacobianTransposeController : public Controller {
+ public:
+  JacobianTransposeController(const Value& params, const PluginContext& context);
+  explicit JacobianTransposeController(JacobianTransposeOptions options);
+
+  bool requiresModel() const override { return true; }
+  /// Throws RuntimeFault without a model, on size mismatches, or when the model's
+  /// vector-Jacobian product fails or does not converge.
+  Vector computeAction(const ControlInput& input) override;
+  std::string lastStatus() const override { return status_; }
+
+  /// dL/da of the last step (d*l), before gain and clipping.
+  const Vector& lastLossGradient() const { return last_gradient_; }
+
+ private:
+  JacobianTransposeOptions options_;
+  Vector last_gradient_;
+  std::string status_;
+};
+
+}  // namespace softafford::jacobian_transpose
