@@ -1,0 +1,175 @@
+// FemModel's nonlinear solves: Newton's method with a backtracking line search on the total
+// potential, a linear predictor for the Dirichlet (contact) increment, and continuation
+// (the action split into sub-increments) when a solve fails.
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "fem_model.hpp"
+#include "softafford/config_error.hpp"
+
+namespace softafford::fem {
+
+namespace {
+
+Vector restrictTo(const Vector& full, const std::vector<int>& dofs) {
+  Vector out(dofs.size());
+  for (size_t r = 0; r < dofs.size(); ++r) out(r) = full(dofs[r]);
+  return out;
+}
+
+void addTo(Vector& full, const std::vector<int>& dofs, const Vector& values, double scale) {
+  for (size_t r = 0; r < dofs.size(); ++r) full(dofs[r]) += scale * values(r);
+}
+
+SolveReport failure(const std::string& message, int iterations, double residual) {
+  SolveReport report;
+  report.method = "newton";
+  report.converged = false;
+  report.iterations = iterations;
+  report.residual = residual;
+  report.message = message;
+  return report;
+}
+
+}  // namespace
+
+SolveReport FemModel::step(const Vector& action) {
+  return solve(settings_.mode == StepMode::Dynamic, action);
+}
+
+SolveReport FemModel::solveStatic(const Vector& action) {
+  return solve(false, action);
+}
+
+SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double force_scale) {
+  const NewtonSettings& settings = settings_.newton;
+  residual_history_.clear();
+  const double scale = std::max(force_scale, std::numeric_limits<double>::min());
+  Assembly assembly, projected;
+  for (int iteration = 0;; ++iteration) {
+    assemble(q, inertia_target, true, false, assembly);
+    if (!assembly.elastic.admissible)
+      return failure("fem: Newton reached an inadmissible state", iteration,
+                     std::numeric_limits<double>::infinity());
+    const Vector r = restrictTo(assembly.gradient, free_dofs_);
+    const double norm = r.norm();
+    residual_history_.push_back(norm);
+    if (norm <= settings.tolerance * scale || norm <= 1e-13 * assembly.force_magnitude) {
+      SolveReport report;
+      report.method = "newton";
+      report.iterations = iteration;
+      report.residual = norm / scale;
+      return report;
+    }
+    if (iteration >= settings.max_iterations) {
+      std::ostringstream message;
+      message << "fem: Newton did not converge in " << settings.max_iterations
+              << " iterations (relative residual " << norm / scale << ", tolerance "
+              << settings.tolerance << ")";
+      return failure(message.str(), iteration, norm / scale);
+    }
+    bool factorized = factorize(assembly.hff);
+    if (!factorized) {  // indefinite tangent: descend along the projected (PSD) Hessian
+      assemble(q, inertia_target, true, true, projected);
+      factorized = factorize(projected.hff);
+    }
+    if (!factorized)
+      return failure(
+          "fem: the tangent stiffness is singular even after projection (does the "
+          "problem have enough fixed or contact nodes?)",
+          iteration, norm / scale);
+    const Vector direction = -cholesky_.solve(r);
+    const double slope = r.dot(direction);
+    const double noise = 1e-12 * assembly.potential_magnitude;
+    double alpha = 1.0;
+    bool accepted = false;
+    Vector trial;
+    for (int backtrack = 0; backtrack < 60 && !accepted; ++backtrack, alpha *= 0.5) {
+      trial = q;
+      addTo(trial, free_dofs_, direction, alpha);
+      bool admissible = false;
+      const double value = potential(trial, inertia_target, admissible);
+      accepted = admissible && (!settings.line_search ||
+                                value <= assembly.potential + 1e-4 * alpha * slope + noise);
+    }
+    if (!accepted)
+      return failure("fem: the line search found no decrease of the potential", iteration,
+                     norm / scale);
+    q = trial;
+  }
+}
+
+SolveReport FemModel::increment(Vector& q, const Vector* inertia_target, const Vector& increment) {
+  Assembly assembly;
+  assemble(q, inertia_target, true, false, assembly);
+  if (!assembly.elastic.admissible)
+    return failure("fem: the starting state is inadmissible (element " +
+                       std::to_string(assembly.elastic.bad_element) + " inverted)",
+                   0, std::numeric_limits<double>::infinity());
+  const int d = mesh_.dimension;
+  const Vector r = restrictTo(assembly.gradient, free_dofs_);
+  const Vector coupling = assembly.hfc * increment;
+  const double force_scale =
+      std::max(r.norm() + coupling.norm(), restrictTo(externalForce(), free_dofs_).norm());
+  Vector guess = q;
+  for (size_t j = 0; j < contacts_.size(); ++j)
+    guess.segment(d * contacts_[j], d) += increment.segment(d * j, d);
+  // Linear predictor: the Newton step of the linearised problem with the contacts moved.
+  bool factorized = factorize(assembly.hff);
+  if (!factorized) {
+    Assembly projected;
+    assemble(q, inertia_target, true, true, projected);
+    factorized = factorize(projected.hff);
+  }
+  bool admissible = false;
+  if (factorized && !free_dofs_.empty()) {
+    Vector predicted = guess;
+    addTo(predicted, free_dofs_, cholesky_.solve(Vector(r + coupling)), -1.0);
+    potential(predicted, inertia_target, admissible);
+    if (admissible) guess = predicted;
+  }
+  if (!admissible) {
+    potential(guess, inertia_target, admissible);
+    if (!admissible)
+      return failure("fem: moving the contacts inverts elements", 0,
+                     std::numeric_limits<double>::infinity());
+  }
+  q = guess;
+  return newton(q, inertia_target, force_scale);
+}
+
+SolveReport FemModel::solve(bool inertia, const Vector& action) {
+  const int d = mesh_.dimension;
+  if (action.size() != d * contactCount())
+    throw RuntimeFault("fem: the action needs " + std::to_string(d * contactCount()) +
+                       " entries (" + std::to_string(contactCount()) + " contacts x " +
+                       std::to_string(d) + "), got " + std::to_string(action.size()));
+  if (!action.allFinite()) throw RuntimeFault("fem: the action contains NaN or Inf");
+  const double h = settings_.dt;
+  const Vector y = q_ + h * v_;
+  Vector start = q_;
+  for (int node : settings_.fixed) start.segment(d * node, d) = mesh_.rest.segment(d * node, d);
+
+  SolveReport last;
+  for (int pieces = 1; pieces <= 16; pieces *= 2) {
+    Vector q = start;
+    int iterations = 0;
+    bool ok = true;
+    for (int piece = 0; piece < pieces && ok; ++piece) {
+      last = increment(q, inertia ? &y : nullptr, action / pieces);
+      iterations += last.iterations;
+      ok = last.converged;
+    }
+    last.iterations = iterations;
+    if (!ok) continue;
+    v_ = inertia ? Vector((q - q_) / h) : Vector::Zero(q_.size());
+    q_ = q;
+    return last;
+  }
+  last.converged = false;
+  last.message += " (also with the action split into up to 16 increments; state unchanged)";
+  return last;
+}
+
+}  // namespace softafford::fem

@@ -1,0 +1,7 @@
+# Tests of the fem plugin: constitutive laws, published benchmarks (Cook's membrane, a
+# cantilever), Jacobians against finite differences, the PD-vs-FEM comparison core and the
+# generated liver mesh.
+include(GoogleTest)
+add_executable(fem_material_tests material_test.cpp)
+target_link_libraries(fem_material_tests PRIVATE softafford_fem_impl GTest::gtest_main)
+gtest_discover_tests(fem_material_tests)
