@@ -37,7 +37,8 @@ class MarkerStream {
   /// Frame index delivered at run time `now` (s): floor(now * rate), or nullopt if now < 0.
   std::optional<std::uint64_t> frameIndexAt(double now) const;
   /// The newest frame delivered by run time `now`; nullopt if now < 0 or reset() was never
-  /// called.
+  /// called. Only the last (L + 2) / rate seconds of records are kept, so `now` should not lag
+  /// the newest record by more than that (the run loop reads right after advancing).
   std::optional<MarkerFrame> latest(double now) const;
 
  private:

@@ -1,0 +1,14 @@
+# Simulated world (sim_tissue), the SDK's VTK writer and the jacobian_transpose controller.
+include(GoogleTest)
+
+add_executable(sim_marker_stream_test marker_stream_test.cpp)
+target_link_libraries(sim_marker_stream_test PRIVATE softafford_sim_tissue_impl GTest::gtest_main)
+gtest_discover_tests(sim_marker_stream_test)
+
+add_executable(sim_grasp_test grasp_test.cpp)
+target_link_libraries(sim_grasp_test PRIVATE softafford_sim_tissue_impl GTest::gtest_main)
+gtest_discover_tests(sim_grasp_test)
+
+add_executable(sim_vtk_writer_test vtk_writer_test.cpp)
+target_link_libraries(sim_vtk_writer_test PRIVATE SoftAfford::sdk GTest::gtest_main)
+gtest_discover_tests(sim_vtk_writer_test)
