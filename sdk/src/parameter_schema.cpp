@@ -156,12 +156,12 @@ void checkValue(const ParameterSpec& spec, Value& v, const Context& ctx) {
       checkInt(spec, v, ctx);
       return;
     case ParameterType::Real:
-      if (v.isInt()) replaceKeepingOrigin(v, Value::real(static_cast<double>(v.asInt())));
       if (!v.isNumber() || std::isnan(v.asReal())) {
         ctx.report(v, "expected a real number" + unitNote(spec) + ", got " + given(v));
         return;
       }
-      checkBounds(spec, v, ctx);
+      checkBounds(spec, v, ctx);  // before the conversion: messages show the number as written
+      if (v.isInt()) replaceKeepingOrigin(v, Value::real(static_cast<double>(v.asInt())));
       return;
     case ParameterType::String:
       if (!v.isString()) ctx.report(v, "expected a string, got " + given(v));
@@ -183,9 +183,8 @@ void checkValue(const ParameterSpec& spec, Value& v, const Context& ctx) {
       return;
     case ParameterType::RealVector:
       if (v.isNumber() && spec.minSize() <= 1 && spec.maxSize() != 0) wrapInList(v);
-      if (checkNumberVector(v, spec.minSize(), spec.maxSize(), spec.unitText(), ctx)) {
-        for (const Value& item : v.asList()) checkBounds(spec, item, ctx);
-      }
+      checkNumberVector(v, spec.minSize(), spec.maxSize(), spec.unitText(), ctx,
+                        [&](const Value& item) { checkBounds(spec, item, ctx); });
       return;
     case ParameterType::IntList:
       if (v.isInt()) wrapInList(v);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -54,11 +55,8 @@ std::string formatNumber(double x) {
   if (std::isnan(x)) return ".nan";
   if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
   char buffer[64];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
-    if (std::strtod(buffer, nullptr) == x) break;
-  }
-  return buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);  // shortest exact
+  return std::string(buffer, result.ptr);
 }
 
 std::string given(const Value& v) {
@@ -93,7 +91,7 @@ std::string countPhrase(int min_size, int max_size, const std::string& noun) {
 }
 
 bool checkNumberVector(Value& v, int min_size, int max_size, const std::string& unit,
-                       const Context& ctx) {
+                       const Context& ctx, const std::function<void(const Value&)>& each) {
   const std::string unit_note = unit.empty() ? "" : " (" + unit + ")";
   if (!v.isList()) {
     ctx.report(v, "expected a list of " + countPhrase(min_size, max_size, "numbers") + unit_note +
@@ -109,12 +107,13 @@ bool checkNumberVector(Value& v, int min_size, int max_size, const std::string& 
   }
   bool ok = true;
   for (Value& item : items) {
-    if (item.isInt()) {
-      replaceKeepingOrigin(item, Value::real(static_cast<double>(item.asInt())));
-    } else if (!item.isNumber() || std::isnan(item.asReal())) {
+    if (!item.isNumber() || std::isnan(item.asReal())) {
       ctx.report(item, "expected a number" + unit_note + ", got " + given(item));
       ok = false;
+      continue;
     }
+    if (each) each(item);
+    if (item.isInt()) replaceKeepingOrigin(item, Value::real(static_cast<double>(item.asInt())));
   }
   return ok;
 }

@@ -1,6 +1,7 @@
 // Internal helpers shared by the parameter-schema sources (not installed).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,10 +21,11 @@ struct Context {
   void report(const Value& at, std::string message) const {
     out.push_back(Diagnostic{at.location(), at.path(), plugin, std::move(message)});
   }
-  /// A problem with `key` of `map` that is absent: anchored at the map.
+  /// A problem with `key` of `map` that is absent: anchored where the map is named (its key,
+  /// or the map itself for a list entry or the document root).
   void reportMissing(const Value& map, const std::string& key, std::string message) const {
     const std::string path = map.path().empty() ? key : map.path() + "." + key;
-    out.push_back(Diagnostic{map.location(), path, plugin, std::move(message)});
+    out.push_back(Diagnostic{map.keyLocation(), path, plugin, std::move(message)});
   }
 };
 
@@ -44,9 +46,10 @@ std::string typePhrase(const ParameterSpec& spec);
 std::string boundsPhrase(const ParameterSpec& spec);
 
 /// Checks a list of numbers of size [min_size, max_size] (max -1: unbounded), converting
-/// integers to reals in place. Reports and returns false on the first structural problem.
+/// integers to reals in place (after calling `each`, if given, on every number as written).
+/// Reports every problem; returns false if there was one.
 bool checkNumberVector(Value& v, int min_size, int max_size, const std::string& unit,
-                       const Context& ctx);
+                       const Context& ctx, const std::function<void(const Value&)>& each = {});
 
 /// Structural checks for ParameterType::NodeSet and ::PointRefs (see parameter_schema.hpp).
 void checkNodeSet(Value& v, const Context& ctx);

@@ -1,5 +1,6 @@
 #include "softafford/value.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,17 +9,14 @@
 namespace softafford {
 namespace {
 
-/// The shortest "%.Ng" rendering that reads back as exactly `x`; keeps a '.' (or exponent)
+/// The shortest rendering that reads back as exactly `x`; keeps a '.' (or exponent)
 /// so that a real never looks like an integer.
 std::string formatReal(double x) {
   if (std::isnan(x)) return ".nan";
   if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
   char buffer[64];
-  for (int precision = 6; precision <= 17; ++precision) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
-    if (std::strtod(buffer, nullptr) == x) break;
-  }
-  std::string text = buffer;
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);  // shortest exact
+  std::string text(buffer, result.ptr);
   if (text.find_first_of(".eE") == std::string::npos) text += ".0";
   return text;
 }
