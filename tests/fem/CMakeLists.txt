@@ -5,3 +5,7 @@ include(GoogleTest)
 add_executable(fem_material_tests material_test.cpp)
 target_link_libraries(fem_material_tests PRIVATE softafford_fem_impl GTest::gtest_main)
 gtest_discover_tests(fem_material_tests)
+
+add_executable(fem_cook_membrane_tests cook_membrane_test.cpp)
+target_link_libraries(fem_cook_membrane_tests PRIVATE softafford_fem_impl GTest::gtest_main)
+gtest_discover_tests(fem_cook_membrane_tests)

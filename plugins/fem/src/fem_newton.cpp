@@ -136,7 +136,9 @@ SolveReport FemModel::increment(Vector& q, const Vector* inertia_target, const V
                      std::numeric_limits<double>::infinity());
   }
   q = guess;
-  return newton(q, inertia_target, force_scale);
+  SolveReport report = newton(q, inertia_target, force_scale);
+  report.iterations += 1;  // the predictor is one linear solve
+  return report;
 }
 
 SolveReport FemModel::solve(bool inertia, const Vector& action) {
