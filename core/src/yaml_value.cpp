@@ -21,9 +21,10 @@
 namespace softafford::core {
 namespace {
 
-/// Upper bound on values in one document, so that alias expansion ("billion laughs") fails
-/// with a message instead of exhausting memory.
-constexpr std::size_t kMaxValues = 500'000;
+/// Upper bound on the values that aliases may copy into one document, so that recursive alias
+/// expansion ("billion laughs") fails with a message instead of exhausting memory. Values
+/// written out in the file are bounded by its size and not limited.
+constexpr std::size_t kMaxAliasedValues = 100'000;
 
 ConfigError errorAt(const SourceLocation& loc, const std::string& message) {
   return ConfigError(Diagnostic{loc, "", "", message});
@@ -188,7 +189,10 @@ class ValueBuilder : public YAML::EventHandler {
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     const auto found = anchors_.find(anchor);
     if (found == anchors_.end()) throw errorAt(loc(mark), "unknown alias");
-    if (count_ + found->second.second > kMaxValues) throw tooManyValues(loc(mark));
+    aliased_ += found->second.second;
+    if (aliased_ > kMaxAliasedValues)
+      throw errorAt(loc(mark), "aliases expand to more than " + std::to_string(kMaxAliasedValues) +
+                                   " values (runaway alias expansion?)");
     Value copy = found->second.first;
     if (expectingKey()) {
       if (!copy.isString()) throw errorAt(loc(mark), "an alias used as a key must be a string");
@@ -239,11 +243,6 @@ class ValueBuilder : public YAML::EventHandler {
     SourceLocation key;
   };
 
-  static ConfigError tooManyValues(const SourceLocation& where) {
-    return errorAt(where, "the configuration holds more than " + std::to_string(kMaxValues) +
-                              " values (runaway alias expansion?)");
-  }
-
   SourceLocation loc(const YAML::Mark& mark) const {
     if (mark.is_null()) return {source_, 0, 0};
     return {source_, mark.line + 1, mark.column + 1};
@@ -282,7 +281,6 @@ class ValueBuilder : public YAML::EventHandler {
   /// to it would add), `added` what it adds to the document now.
   void complete(Value v, YAML::anchor_t anchor, std::size_t size, std::size_t added) {
     count_ += added;
-    if (count_ > kMaxValues) throw tooManyValues(v.location());
     if (anchor != YAML::NullAnchor) anchors_[anchor] = {v, size};
     if (stack_.empty()) {
       root_ = std::move(v);
@@ -303,7 +301,8 @@ class ValueBuilder : public YAML::EventHandler {
   std::optional<Value> root_;
   std::map<YAML::anchor_t, std::pair<Value, std::size_t>> anchors_;
   int documents_ = 0;
-  std::size_t count_ = 0;
+  std::size_t count_ = 0;    // values completed so far
+  std::size_t aliased_ = 0;  // of which copied by aliases
 };
 
 SourceLocation markLocation(const YAML::Mark& mark, const std::string& source_name) {

@@ -78,7 +78,11 @@ std::string describeLimited(const Value& v, std::size_t limit) {
       return formatReal(v.asReal());
     case Value::Type::String: {
       std::string s = quoted(v.asString());
-      if (s.size() > limit + 2) s = s.substr(0, limit) + "...\"";
+      if (s.size() > limit + 2) {
+        std::size_t cut = limit;  // never split a UTF-8 sequence
+        while (cut > 1 && (static_cast<unsigned char>(s[cut]) & 0xc0) == 0x80) --cut;
+        s = s.substr(0, cut) + "...\"";
+      }
       return s;
     }
     case Value::Type::List:

@@ -65,6 +65,10 @@ TEST(Value, DescribeIsShortAndTyped) {
   const std::string long_text = Value::reals(many).describe();
   EXPECT_LT(long_text.size(), 80u);
   EXPECT_NE(long_text.find("..."), std::string::npos);
+  std::string umlauts;
+  for (int i = 0; i < 100; ++i) umlauts += "\xc3\xbc";  // "ü" x 100
+  const std::string cut = Value::string(umlauts).describe();
+  EXPECT_EQ(cut.substr(cut.size() - 6), "\xc3\xbc...\"");  // cut between characters
 }
 
 TEST(Value, AssignPathsUsesDotsAndZeroBasedIndices) {
