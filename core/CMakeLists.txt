@@ -1,1 +1,18 @@
-# core: see core/src
+# The core: plugin loader, YAML pipelines, run loop, outputs (libsoftafford_core, static)
+# and the `softafford` CLI.
+file(GLOB SOFTAFFORD_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(softafford_core STATIC ${SOFTAFFORD_CORE_SOURCES})
+target_include_directories(softafford_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_link_libraries(softafford_core PUBLIC SoftAfford::sdk yaml-cpp ${CMAKE_DL_LIBS})
+target_compile_definitions(softafford_core PRIVATE
+  SOFTAFFORD_PLUGIN_SUBDIR="${SOFTAFFORD_PLUGIN_SUBDIR}"
+  SOFTAFFORD_PROJECT_VERSION="${PROJECT_VERSION}"
+  SOFTAFFORD_GIT_COMMIT="${SOFTAFFORD_GIT_COMMIT}")
+
+file(GLOB SOFTAFFORD_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
+add_executable(softafford ${SOFTAFFORD_CLI_SOURCES})
+target_link_libraries(softafford PRIVATE softafford_core)
+set_target_properties(softafford PROPERTIES
+  BUILD_RPATH_USE_ORIGIN ON
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS softafford RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

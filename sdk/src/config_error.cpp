@@ -29,4 +29,7 @@ ConfigError::ConfigError(std::vector<Diagnostic> diagnostics)
 ConfigError::ConfigError(Diagnostic diagnostic)
     : ConfigError(std::vector<Diagnostic>{std::move(diagnostic)}) {}
 
+ConfigError::~ConfigError() = default;
+RuntimeFault::~RuntimeFault() = default;
+
 }  // namespace softafford

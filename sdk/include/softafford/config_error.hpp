@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "softafford/export.hpp"
 #include "softafford/source_location.hpp"
 
 namespace softafford {
@@ -23,9 +24,10 @@ struct Diagnostic {
 /// Thrown for invalid configuration; carries one or more diagnostics. Plugins throw it
 /// (usually through Value::error) from their factories for checks a schema cannot express;
 /// the core maps it to exit status 2.
-class ConfigError : public std::runtime_error {
+class SOFTAFFORD_API ConfigError : public std::runtime_error {
  public:
   explicit ConfigError(std::vector<Diagnostic> diagnostics);
+  ~ConfigError() override;  // out of line: type info lives in the SDK library
   explicit ConfigError(Diagnostic diagnostic);
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 
@@ -34,9 +36,10 @@ class ConfigError : public std::runtime_error {
 };
 
 /// Thrown for faults while running (solver divergence, hardware fault, I/O); exit status 3.
-class RuntimeFault : public std::runtime_error {
+class SOFTAFFORD_API RuntimeFault : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  ~RuntimeFault() override;
 };
 
 }  // namespace softafford

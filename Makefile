@@ -1,0 +1,39 @@
+# SoftAfford: `make demo` runs the default simulated experiment, `make test` every test.
+# Both install missing Debian packages first (scripts/install-deps).
+JOBS ?= 2
+BUILD_DIR ?= build
+DEMO_CONFIG ?= configs/paper/pretension_jt.yaml
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure build test test-asan demo bench format clean
+
+all: build
+
+deps:
+	./scripts/install-deps
+
+configure: deps
+	cmake --preset default $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+test: build
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 600
+	./scripts/test-sanitizers
+
+test-asan: deps
+	SOFTAFFORD_SANITIZERS=1 ./scripts/test-sanitizers
+
+demo: build
+	$(BUILD_DIR)/bin/softafford run $(DEMO_CONFIG) --out runs/demo; \
+	status=$$?; cat runs/demo/summary.json; exit $$status
+
+bench: build
+	./scripts/run-benchmarks
+
+format:
+	find sdk core plugins tests examples bench -name '*.[ch]pp' | xargs clang-format -i
+
+clean:
+	rm -rf build build-asan build-debug runs

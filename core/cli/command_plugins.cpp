@@ -1,0 +1,105 @@
+// `softafford plugins [NAME] [--json]`: what can be loaded, without constructing anything.
+#include <cstdio>
+
+#include "command_support.hpp"
+#include "commands.hpp"
+#include "json_writer.hpp"
+#include "plugin_registry.hpp"
+#include "run_logger.hpp"
+
+namespace softafford::cli {
+namespace {
+
+constexpr const char* kPluginsHelp =
+    "usage: softafford plugins [NAME] [--json] [--plugin-path DIR]...\n"
+    "Without NAME: every loadable plugin with its kind, version and description.\n"
+    "With NAME: its parameters, types, units, defaults and docs.\n";
+
+void listPlugins(core::PluginRegistry& registry, bool json) {
+  core::JsonWriter out;
+  out.beginObject().key("search_path").beginArray();
+  for (const auto& dir : registry.searchPath()) out.value(dir);
+  out.endArray().key("plugins").beginArray();
+  if (!json) {
+    std::printf("search path:\n");
+    for (const auto& dir : registry.searchPath()) std::printf("  %s\n", dir.c_str());
+    std::printf("plugins:\n");
+  }
+  int broken = 0;
+  for (const auto& name : registry.availableNames()) {
+    try {
+      auto library = registry.load(name);
+      const auto& d = library->descriptor();
+      if (json) {
+        out.beginObject().field("name", name).field("kind", pluginKindName(library->kind()));
+        out.field("version", d.version).field("sdk_version", d.sdk_version);
+        out.field("doc", d.doc).field("file", library->path()).endObject();
+      } else {
+        std::printf("  %-20s %-10s %-8s %s\n", name.c_str(), pluginKindName(library->kind()),
+                    d.version, d.doc);
+      }
+    } catch (const core::PluginLoadError& e) {
+      ++broken;
+      if (json) {
+        out.beginObject().field("name", name).field("error", e.what()).endObject();
+      } else {
+        std::printf("  %-20s (cannot load: %s)\n", name.c_str(), e.what());
+      }
+    }
+  }
+  out.endArray().endObject();
+  if (json) std::printf("%s\n", out.str().c_str());
+  if (broken > 0) std::fprintf(stderr, "%d plugin file(s) could not be loaded\n", broken);
+}
+
+void printSchema(const ParameterSchema& schema, const std::string& indent) {
+  for (const auto& spec : schema.specs()) {
+    std::printf("%s%-22s %s\n", indent.c_str(), spec.name().c_str(), spec.summary().c_str());
+    if (!spec.docText().empty()) std::printf("%s    %s\n", indent.c_str(), spec.docText().c_str());
+    if (spec.subSchema()) printSchema(*spec.subSchema(), indent + "    ");
+  }
+}
+
+void describePlugin(core::PluginRegistry& registry, const std::string& name, bool json) {
+  auto library = registry.load(name);
+  const auto& d = library->descriptor();
+  if (json) {
+    core::JsonWriter out;
+    out.beginObject().field("name", name).field("kind", pluginKindName(library->kind()));
+    out.field("version", d.version).field("doc", d.doc).field("file", library->path());
+    out.key("parameters").beginArray();
+    for (const auto& spec : library->schema().specs()) {
+      out.beginObject().field("name", spec.name()).field("type", parameterTypeName(spec.type()));
+      out.field("unit", spec.unitText()).field("required", spec.isRequired());
+      out.field("summary", spec.summary()).field("doc", spec.docText()).endObject();
+    }
+    out.endArray().endObject();
+    std::printf("%s\n", out.str().c_str());
+    return;
+  }
+  std::printf("%s %s (%s plugin, SDK %s)\n  %s\n  file: %s\nparameters:\n", name.c_str(),
+              d.version, pluginKindName(library->kind()), d.sdk_version, d.doc,
+              library->path().c_str());
+  printSchema(library->schema(), "  ");
+}
+
+}  // namespace
+
+int commandPlugins(int argc, char** argv) {
+  return guarded(kPluginsHelp, [&] {
+    const Arguments args = parseArguments(argc, argv, 2, {"--json", "--plugin-path", "--verbose"});
+    if (args.help) return std::fputs(kPluginsHelp, stdout), 0;
+    if (args.positional.size() > 1) throw UsageError("expected at most one plugin NAME");
+    core::RunLogger logger(args.verbose);
+    core::PluginRegistry registry(core::PluginRegistry::defaultSearchPath(args.plugin_paths),
+                                  logger);
+    if (args.positional.empty()) {
+      listPlugins(registry, args.json);
+    } else {
+      describePlugin(registry, args.positional[0], args.json);
+    }
+    return 0;
+  });
+}
+
+}  // namespace softafford::cli

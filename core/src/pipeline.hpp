@@ -1,0 +1,53 @@
+// A constructed pipeline: every plugin built and wired, ready to run.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "feature_stack.hpp"
+#include "pipeline_config.hpp"
+#include "softafford/plugin.hpp"
+
+namespace softafford::core {
+
+/// One actuator and the pipeline contacts it drives.
+struct ActuatorBinding {
+  std::shared_ptr<Actuator> actuator;
+  std::vector<int> contacts;  ///< indices into the pipeline's contacts
+  std::string name;
+};
+
+struct Pipeline {
+  PipelineConfig config;
+  std::string name;
+  int dimension = 2;
+  double dt = 0.01;
+  int max_steps = 1;
+
+  std::shared_ptr<DeformationModel> model;  ///< may be null
+  std::shared_ptr<SimulatedWorld> world;    ///< null on the bench
+  std::shared_ptr<SensorSource> sensor;     ///< the world, or the bench sensor
+  std::vector<ActuatorBinding> actuators;   ///< the world (all contacts), or the arms
+  std::shared_ptr<Controller> controller;
+  std::shared_ptr<AffordanceMetric> affordance;  ///< optional
+  FeatureStack features;
+
+  NodeList contact_nodes;     ///< model nodes of the contacts (empty without a model)
+  Vector contact_rest;        ///< d*l rest positions of the contacts, m
+  Vector marker_rest;         ///< d*e rest positions of the markers, m
+  ControlLimits limits;
+  double sensor_timeout = 0.5;
+  /// section key -> plugin name (for summary.json)
+  std::vector<std::pair<std::string, std::string>> plugins;
+
+  int contactCount() const { return static_cast<int>(contact_rest.size()) / dimension; }
+  int markerCount() const { return static_cast<int>(marker_rest.size()) / dimension; }
+};
+
+/// Builds every plugin of a validated config and wires contacts, markers and features.
+/// Throws ConfigError (anchored in the YAML) or RuntimeFault.
+std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& registry);
+
+}  // namespace softafford::core

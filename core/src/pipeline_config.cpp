@@ -1,0 +1,69 @@
+#include "pipeline_config.hpp"
+
+#include <filesystem>
+
+#include "pipeline_schema.hpp"
+#include "yaml_value.hpp"
+
+namespace softafford::core {
+
+const ParameterSchema* coreKeysFor(PluginKind kind) {
+  switch (kind) {
+    case PluginKind::Controller: return controllerLimitsSchema().get();
+    case PluginKind::SimulatedWorld:
+    case PluginKind::SensorSource: return sensorCoreSchema().get();
+    case PluginKind::Actuator: return actuatorCoreSchema().get();
+    default: return nullptr;
+  }
+}
+
+namespace {
+
+void checkSources(const Value& root, std::vector<Diagnostic>& out) {
+  const bool world = root.has("world"), sensor = root.has("sensor"),
+             actuators = root.has("actuators");
+  if (world && (sensor || actuators)) {
+    const Value& extra = sensor ? root.at("sensor") : root.at("actuators");
+    out.push_back({extra.keyLocation(), extra.path(), "pipeline",
+                   "give either `world` or `sensor` with `actuators`, not both"});
+  } else if (!world && !(sensor && actuators)) {
+    out.push_back({root.location(), "", "pipeline",
+                   "missing `world` (a simulated world), or `sensor` and `actuators` (the bench)"});
+  }
+}
+
+}  // namespace
+
+PipelineConfig loadPipelineConfig(const std::string& file, const std::vector<std::string>& overrides,
+                                  PluginRegistry& registry) {
+  PipelineConfig config;
+  config.file = file;
+  config.base_dir = std::filesystem::path(file).parent_path().string();
+  config.root = loadYamlFile(file);
+
+  std::vector<Diagnostic> problems;
+  for (std::size_t i = 0; i < overrides.size(); ++i) {
+    try {
+      applyOverride(config.root, overrides[i], static_cast<int>(i) + 1);
+    } catch (const ConfigError& e) {
+      problems.insert(problems.end(), e.diagnostics().begin(), e.diagnostics().end());
+    }
+  }
+  if (!problems.empty()) throw ConfigError(problems);
+  if (!config.root.isMap()) throw config.root.error("expected a map of pipeline keys", "pipeline");
+  for (const char* key : {"stop", "output"})
+    if (!config.root.find(key)) config.root.set(key, Value::map({}, config.root.location()));
+  config.root.assignPaths("");
+
+  pipelineSchema()->validate(config.root, "pipeline", problems, config.base_dir,
+                             [&registry, &config](Value& section, PluginKind kind,
+                                                  std::vector<Diagnostic>& out) {
+                               registry.validateSection(section, kind, out, config.base_dir,
+                                                        &coreKeysFor);
+                             });
+  checkSources(config.root, problems);
+  if (!problems.empty()) throw ConfigError(problems);
+  return config;
+}
+
+}  // namespace softafford::core

@@ -1,0 +1,27 @@
+// Loading and validating a pipeline file: everything `validate` checks.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "plugin_registry.hpp"
+#include "softafford/value.hpp"
+
+namespace softafford::core {
+
+struct PipelineConfig {
+  std::string file;      ///< the YAML file as given
+  std::string base_dir;  ///< its folder, for relative paths
+  Value root;            ///< validated, with every default filled in
+};
+
+/// Reads `file`, applies `--set` overrides in order, validates the top level and every
+/// plugin section (loading the plugins named), and checks cross-key rules (a world, or a
+/// sensor with actuators). Every problem is reported in one ConfigError.
+PipelineConfig loadPipelineConfig(const std::string& file, const std::vector<std::string>& overrides,
+                                  PluginRegistry& registry);
+
+/// Keys the core reads inside plugin sections of `kind` (see pipeline_schema.hpp), or null.
+const ParameterSchema* coreKeysFor(PluginKind kind);
+
+}  // namespace softafford::core

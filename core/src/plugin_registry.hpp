@@ -1,0 +1,63 @@
+// Finds plugins on a deterministic search path and creates instances from YAML sections.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plugin_library.hpp"
+#include "softafford/plugin_context.hpp"
+
+namespace softafford::core {
+
+/// Search path, in order: each `--plugin-path` entry, then SOFTAFFORD_PLUGIN_PATH
+/// (':'-separated), then the plugin directory next to the executable
+/// (<exe>/../lib/softafford/plugins, the same in the build tree and an install prefix).
+/// Never the current directory implicitly; never recursive. A plugin NAME is the file
+/// `softafford_NAME.so` and must declare the same name in its descriptor.
+class PluginRegistry : public PluginFactory {
+ public:
+  PluginRegistry(std::vector<std::string> search_path, Logger& logger);
+
+  /// The default search path for the given --plugin-path entries (each may hold ':').
+  static std::vector<std::string> defaultSearchPath(const std::vector<std::string>& cli_paths);
+  /// The plugin directory next to the running executable.
+  static std::string executablePluginDir();
+
+  const std::vector<std::string>& searchPath() const { return search_path_; }
+  /// Every plugin name found on the path, sorted.
+  std::vector<std::string> availableNames() const;
+  /// Loads (once) the plugin called `name`. Throws PluginLoadError: not found (listing the
+  /// directories searched and the available names), two files with that name (naming both),
+  /// or a file that fails PluginLibrary's checks.
+  std::shared_ptr<PluginLibrary> load(const std::string& name);
+
+  /// Validates a plugin section {plugin: NAME, ...} in place against NAME's schema (kind
+  /// checked) plus `core_keys` (keys the core reads in that section, may be null), appending
+  /// diagnostics. Nested plugin sections are validated recursively (with `nested_core_keys`).
+  using CoreKeysForKind = const ParameterSchema* (*)(PluginKind kind);
+  void validateSection(Value& section, PluginKind kind, std::vector<Diagnostic>& out,
+                       const std::string& base_dir, CoreKeysForKind core_keys = nullptr);
+
+  /// Creates the plugin of an already validated section. The result keeps its library
+  /// loaded. Throws ConfigError (factory diagnostics, or a load error at `plugin:`) or
+  /// RuntimeFault.
+  std::shared_ptr<void> createRaw(const Value& section, PluginKind kind) override;
+  template <class Interface>
+  std::shared_ptr<Interface> create(const Value& section, PluginKind kind) {
+    return std::static_pointer_cast<Interface>(createRaw(section, kind));
+  }
+
+  /// Run-wide context copied into every factory call (plugin_name is filled per call).
+  PluginContext& context() { return context_; }
+
+ private:
+  std::vector<std::string> filesNamed(const std::string& name) const;
+  std::vector<std::string> search_path_;
+  Logger& logger_;
+  std::map<std::string, std::shared_ptr<PluginLibrary>> loaded_;
+  PluginContext context_;
+};
+
+}  // namespace softafford::core

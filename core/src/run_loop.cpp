@@ -1,0 +1,311 @@
+#include "run_loop.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "async_line_writer.hpp"
+#include "run_clock.hpp"
+#include "run_log_format.hpp"
+#include "safety_filter.hpp"
+#include "stop_criteria.hpp"
+
+namespace softafford::core {
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+
+enum Stage { kSense, kFeatures, kControl, kSafety, kActuate, kModel, kWorld, kLog, kStageCount };
+const std::vector<std::string> kStageNames = {"sense", "features", "control", "safety",
+                                              "actuate", "model", "world", "log"};
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// Stops every actuator; never throws (each stop() is noexcept by contract).
+void stopAll(Pipeline& p) {
+  for (auto& binding : p.actuators) binding.actuator->stop();
+  p.sensor->stop();
+}
+
+/// Holds the last valid position of each marker (the rest position until first seen).
+class MarkerHold {
+ public:
+  MarkerHold(const Vector& rest, int dimension)
+      : held_(rest), dimension_(dimension), valid_(rest.size() / dimension, false) {}
+  void update(const MarkerFrame& frame) {
+    const int e = static_cast<int>(valid_.size());
+    for (int i = 0; i < e; ++i) {
+      valid_[i] = i < static_cast<int>(frame.valid.size()) && frame.valid[i];
+      if (valid_[i]) held_.segment(dimension_ * i, dimension_) =
+                         frame.positions.segment(dimension_ * i, dimension_);
+    }
+  }
+  const Vector& positions() const { return held_; }
+  const std::vector<bool>& valid() const { return valid_; }
+
+ private:
+  Vector held_;
+  int dimension_;
+  std::vector<bool> valid_;
+};
+
+std::optional<double> currentMaxStrain(Pipeline& p, StrainMeasure measure, double* total) {
+  if (p.world) {
+    if (auto strain = p.world->strain(measure)) {
+      *total = strain->total_strain_energy;
+      return strain->max_strain;
+    }
+    return std::nullopt;
+  }
+  if (!p.model) return std::nullopt;
+  Vector per_element;
+  p.model->strain(measure, per_element);
+  *total = p.model->totalStrainEnergy();
+  return per_element.size() ? std::optional<double>(per_element.maxCoeff()) : std::nullopt;
+}
+
+/// Scores the configured contacts with the affordance metric (static Jacobian of the model).
+void scoreAffordance(Pipeline& p, const Vector& s, const Vector& target, RunResult& result) {
+  const int d = p.dimension, l = p.contactCount();
+  Matrix J;
+  const SolveReport report = p.model->jacobian(JacobianMode::Static, J);
+  if (!report.converged) throw RuntimeFault("affordance: Jacobian solve failed: " + report.message);
+  const Matrix marker_jacobian = p.model->markerMatrix() * J;
+  AffordanceQuery query;
+  query.dimension = d;
+  query.contact_nodes = p.contact_nodes;
+  const Value& section = p.config.root.at("affordance");
+  const double radius =
+      section.has("action_radius") ? section.getReal("action_radius") : p.limits.max_action_norm;
+  for (int j = 0; j < l; ++j) {
+    query.marker_jacobians.push_back(marker_jacobian.middleCols(d * j, d));
+    query.action_sets.push_back(ActionSet{radius, {}});
+  }
+  query.dkappa_ds = p.features.jacobian(s);
+  query.kappa = p.features.value(s);
+  query.kappa_target = target;
+  query.weights = p.features.weights();
+  const AffordanceScore score = p.affordance->score(query);
+  result.affordance_score = score.score;
+  result.affordance_unit = p.affordance->unit();
+  result.affordance_detail = score.detail;
+}
+
+}  // namespace
+
+void requestStop() { g_stop_requested.store(true); }
+
+RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
+  g_stop_requested.store(false);
+  RunResult result;
+  const int d = p.dimension, l = p.contactCount();
+  const Value& root = p.config.root;
+  const bool write_log = root.at("output").getBool("log");
+  const int frames_every = static_cast<int>(root.at("output").getInt("frames_every"));
+  const StrainMeasure strain_measure =
+      p.limits.strain ? p.limits.strain->measure : StrainMeasure::AreaRatio;
+  StopCriteria stop(root.at("stop"), p.features.size());
+  SafetyFilter filter(d, l, p.limits.max_action_norm);
+  StageTimings timings(kStageNames);
+  timings.reserve(p.max_steps);
+  std::unique_ptr<AsyncLineWriter> log;
+  if (write_log) {
+    log = std::make_unique<AsyncLineWriter>(
+        (std::filesystem::path(options.out_dir) / "log.csv").string());
+    log->push(logHeader(p, kStageNames));
+  }
+  const std::string frames_dir = (std::filesystem::path(options.out_dir) / "frames").string();
+  if (frames_every > 0 && p.world) std::filesystem::create_directories(frames_dir);
+
+  std::unique_ptr<RunClock> clock = options.realtime ? makeWallClock() : makeSimulatedClock();
+  p.controller->reset(d, l, p.markerCount());
+  MarkerHold markers(p.marker_rest, d);
+  Vector target, target_markers, previous_action = Vector::Zero(d * l);
+  std::vector<bool> target_used;
+  bool has_target_markers = false;
+  Vector tool_positions = p.contact_rest;
+  double last_frame_time = -std::numeric_limits<double>::infinity();
+  double loss = 0.0;
+  Vector kappa;
+  LogRow row;
+
+  auto fault = [&](const std::string& why) {
+    stopAll(p);
+    result.fault = true;
+    result.stop_reason = "fault: " + why;
+    logger.log(LogLevel::Error, "run", why + " (all actuators stopped)");
+  };
+
+  for (auto& binding : p.actuators) binding.actuator->start();
+  p.sensor->start();
+  clock->start();
+  const auto loop_start = Clock::now();
+  int step = 0;
+  try {
+    for (step = 0;; ++step) {
+      if (!clock->waitForStep(step, p.dt)) ++result.deadline_overruns;
+      const double t = options.realtime ? clock->now() : step * p.dt;
+      if (g_stop_requested.load()) {
+        fault("interrupted");
+        result.stop_reason = "interrupted";
+        break;
+      }
+      // Sense.
+      auto t0 = Clock::now();
+      if (auto frame = p.sensor->latest(t)) {
+        markers.update(*frame);
+        last_frame_time = frame->timestamp;
+      }
+      if (auto age = SafetyFilter::checkSensorAge(t, last_frame_time, p.sensor_timeout); !age.ok) {
+        timings.record(kSense, msSince(t0));
+        fault(age.fault);
+        break;
+      }
+      const Vector& s = markers.positions();
+      timings.record(kSense, msSince(t0));
+
+      // Features.
+      t0 = Clock::now();
+      if (step == 0) {
+        target = p.features.target(s);
+        target_markers = s;
+        has_target_markers = p.features.targetMarkerPositions(s, target_markers, target_used);
+        if (p.affordance) scoreAffordance(p, s, target, result);
+      }
+      kappa = p.features.value(s);
+      const Matrix dkappa_ds = p.features.jacobian(s);
+      loss = p.features.loss(kappa, target);
+      if (step == 0) result.initial_loss = loss;
+      timings.record(kFeatures, msSince(t0));
+
+      if (auto reason = stop.check(kappa, target, loss, result.initial_loss)) {
+        result.converged = true;
+        result.stop_reason = *reason;
+        break;
+      }
+      if (step >= p.max_steps) {
+        result.stop_reason = "max_steps";
+        break;
+      }
+
+      // Control.
+      t0 = Clock::now();
+      ControlInput input;
+      input.step = step;
+      input.time = t;
+      input.dt = p.dt;
+      input.dimension = d;
+      input.contact_count = l;
+      input.markers = s;
+      input.marker_valid = markers.valid();
+      input.kappa = kappa;
+      input.kappa_target = target;
+      input.weights = p.features.weights();
+      input.dkappa_ds = dkappa_ds;
+      input.loss = loss;
+      input.contact_positions = tool_positions;
+      input.previous_action = previous_action;
+      input.limits = p.limits;
+      input.model = p.controller->requiresModel() ? p.model.get() : nullptr;
+      Vector action = p.controller->computeAction(input);
+      timings.record(kControl, msSince(t0));
+
+      // Safety filter.
+      t0 = Clock::now();
+      const SafetyVerdict verdict = filter.apply(action);
+      result.clamped_actions += verdict.clamped_contacts;
+      timings.record(kSafety, msSince(t0));
+      if (!verdict.ok) {
+        fault(verdict.fault);
+        break;
+      }
+
+      // Actuate.
+      t0 = Clock::now();
+      std::string actuator_fault;
+      for (auto& binding : p.actuators) {
+        Vector sub(d * static_cast<int>(binding.contacts.size()));
+        for (std::size_t j = 0; j < binding.contacts.size(); ++j)
+          sub.segment(d * j, d) = action.segment(d * binding.contacts[j], d);
+        const ActuatorStatus status = binding.actuator->command(sub);
+        if (!status.ok) {
+          actuator_fault = binding.name + ": " + status.fault;
+          break;
+        }
+        const Vector tools = binding.actuator->toolPositions();
+        for (std::size_t j = 0; j < binding.contacts.size() && tools.size() == sub.size(); ++j)
+          tool_positions.segment(d * binding.contacts[j], d) = tools.segment(d * j, d);
+      }
+      timings.record(kActuate, msSince(t0));
+      if (!actuator_fault.empty()) {
+        fault(actuator_fault);
+        break;
+      }
+      previous_action = action;
+      ++result.steps;
+
+      // Model: mirrors the commanded motion so model-based controllers see it.
+      t0 = Clock::now();
+      if (p.model) {
+        const SolveReport report = p.model->step(action);
+        if (!report.converged) ++result.unconverged_model_steps;
+      }
+      timings.record(kModel, msSince(t0));
+
+      // World.
+      t0 = Clock::now();
+      if (p.world) p.world->advanceTo(t + p.dt);
+      double total_strain = 0.0;
+      const std::optional<double> max_strain = currentMaxStrain(p, strain_measure, &total_strain);
+      if (max_strain) {
+        result.max_strain = std::max(result.max_strain.value_or(*max_strain), *max_strain);
+        result.final_total_strain = total_strain;
+      }
+      if (frames_every > 0 && p.world && step % frames_every == 0)
+        p.world->writeFrame(frames_dir, step, t, target_markers);
+      timings.record(kWorld, msSince(t0));
+
+      // Log.
+      t0 = Clock::now();
+      if (log) {
+        row = LogRow{step, t, loss, kappa, s, markers.valid(), action, max_strain};
+        log->push(formatLogRow(row, timings, kStageCount - 1));
+      }
+      timings.record(kLog, msSince(t0));
+    }
+  } catch (const RuntimeFault& e) {
+    fault(e.what());
+  } catch (const ConfigError& e) {
+    fault(e.what());
+  } catch (const std::exception& e) {
+    fault(std::string("unexpected error: ") + e.what());
+  }
+  if (!result.fault) stopAll(p);
+  const double elapsed_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
+  result.loop_rate_hz = elapsed_s > 0 ? result.steps / elapsed_s : 0.0;
+  result.final_loss = loss;
+  result.final_kappa = kappa;
+  result.target_kappa = target;
+  if (has_target_markers) {
+    const Vector& s = markers.positions();
+    double sum = 0.0;
+    int used = 0;
+    for (int i = 0; i < p.markerCount(); ++i) {
+      if (i < static_cast<int>(target_used.size()) && !target_used[i]) continue;
+      sum += (s.segment(d * i, d) - target_markers.segment(d * i, d)).squaredNorm();
+      ++used;
+    }
+    if (used > 0) result.marker_rmse_m = std::sqrt(sum / used);
+  }
+  for (int stage = 0; stage < kStageCount; ++stage)
+    result.timing_ms.emplace_back(kStageNames[stage], timings.stats(stage));
+  if (log) log->flush();
+  return result;
+}
+
+}  // namespace softafford::core

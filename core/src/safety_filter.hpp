@@ -1,0 +1,31 @@
+// The core's safety filter between every controller and the actuators.
+#pragma once
+
+#include <string>
+
+#include "softafford/types.hpp"
+
+namespace softafford::core {
+
+struct SafetyVerdict {
+  bool ok = true;          ///< false: a fault; the run stops every actuator
+  int clamped_contacts = 0;
+  std::string fault;       ///< why, when !ok
+};
+
+/// Checks a proposed action (d*l, m): rejects NaN/Inf and a wrong size, and clamps each
+/// contact's displacement to `max_norm` (m), keeping its direction.
+class SafetyFilter {
+ public:
+  SafetyFilter(int dimension, int contacts, double max_norm);
+  SafetyVerdict apply(Vector& action) const;
+  /// Sensor data older than `timeout` (s) at time `now`, or none at all, is a fault.
+  static SafetyVerdict checkSensorAge(double now, double frame_time, double timeout);
+
+ private:
+  int dimension_;
+  int contacts_;
+  double max_norm_;
+};
+
+}  // namespace softafford::core

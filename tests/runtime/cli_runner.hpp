@@ -1,0 +1,27 @@
+// Runs the softafford CLI from tests and reads what it wrote.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace softafford::test {
+
+struct CliResult {
+  int status = -1;      ///< exit status (128 + signal if killed)
+  std::string out, err; ///< stdout, stderr
+};
+
+/// Runs `softafford ARGS...` (no shell; arguments passed as is), with a time limit.
+CliResult runCli(const std::vector<std::string>& args, int timeout_s = 120);
+/// A fresh empty directory under the test temp dir.
+std::string freshDir(const std::string& name);
+std::string readFile(const std::string& path);
+void writeFile(const std::string& path, const std::string& text);
+/// JSON files are YAML 1.2: parsed with yaml-cpp.
+YAML::Node readJson(const std::string& path);
+/// Number of lines of a text file.
+int lineCount(const std::string& path);
+
+}  // namespace softafford::test

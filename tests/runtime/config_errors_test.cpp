@@ -1,0 +1,183 @@
+// Configuration errors through the CLI: exact FILE:LINE:COL and key path, exit status 2 for
+// `validate` and `run` alike, never a crash.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "cli_runner.hpp"
+
+namespace softafford {
+namespace {
+
+// A valid pipeline; tests replace one line to break it.
+const char* const kValid =
+    "name: errors\n"                                 // 1
+    "max_steps: 10\n"                                // 2
+    "dt: 0.01\n"                                     // 3
+    "model:\n"                                       // 4
+    "  plugin: test_model\n"                         // 5
+    "  cells: 4\n"                                   // 6
+    "world:\n"                                       // 7
+    "  plugin: test_world\n"                         // 8
+    "contacts: [12, 14]\n"                           // 9
+    "markers: [7, 17]\n"                             // 10
+    "features:\n"                                    // 11
+    "  - plugin: test_feature\n"                     // 12
+    "    offset: [0.004, 0.0]\n"                     // 13
+    "controller:\n"                                  // 14
+    "  plugin: test_controller\n"                    // 15
+    "  use_model: true\n";                           // 16
+
+std::string replaceLine(const std::string& text, int line, const std::string& replacement) {
+  std::string out;
+  int n = 1;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    out += (n == line ? replacement : text.substr(start, end - start)) + "\n";
+    start = end + 1;
+    ++n;
+  }
+  return out;
+}
+
+struct Checked {
+  test::CliResult validate, run;
+  std::string file;
+};
+
+Checked check(const std::string& text, std::vector<std::string> extra = {}) {
+  Checked c;
+  c.file = test::freshDir("cfg") + "/pipeline.yaml";
+  test::writeFile(c.file, text);
+  std::vector<std::string> v = {"validate", c.file, "--plugin-path", TEST_PLUGIN_DIR};
+  std::vector<std::string> r = {"run", c.file, "--plugin-path", TEST_PLUGIN_DIR, "--out",
+                                test::freshDir("out")};
+  v.insert(v.end(), extra.begin(), extra.end());
+  r.insert(r.end(), extra.begin(), extra.end());
+  c.validate = test::runCli(v);
+  c.run = test::runCli(r);
+  return c;
+}
+
+void expectError(const Checked& c, const std::string& where, const std::string& what) {
+  for (const auto* result : {&c.validate, &c.run}) {
+    EXPECT_EQ(result->status, 2) << result->err;
+    EXPECT_NE(result->err.find(where), std::string::npos) << "want: " << where << "\n" << result->err;
+    EXPECT_NE(result->err.find(what), std::string::npos) << "want: " << what << "\n" << result->err;
+  }
+}
+
+TEST(ConfigErrors, ValidPipelineValidates) {
+  Checked c = check(kValid);
+  EXPECT_EQ(c.validate.status, 0) << c.validate.err;
+}
+
+TEST(ConfigErrors, UnknownTopLevelKeyWithSuggestion) {
+  Checked c = check(replaceLine(kValid, 2, "max_step: 10"));
+  expectError(c, c.file + ":2:1: error: max_step (pipeline)", "did you mean 'max_steps'");
+}
+
+TEST(ConfigErrors, WrongTypeAtTheValue) {
+  Checked c = check(replaceLine(kValid, 3, "dt: fast"));
+  expectError(c, c.file + ":3:5: error: dt (pipeline)", "fast");
+}
+
+TEST(ConfigErrors, OutOfRange) {
+  Checked c = check(replaceLine(kValid, 6, "  cells: 500"));
+  expectError(c, c.file + ":6:10: error: model.cells (test_model)", "500");
+}
+
+TEST(ConfigErrors, UnknownPluginKeyWithSuggestion) {
+  Checked c = check(replaceLine(kValid, 16, "  use_modle: true"));
+  expectError(c, c.file + ":16:3: error: controller.use_modle (test_controller)",
+              "did you mean 'use_model'");
+}
+
+TEST(ConfigErrors, UnknownPluginNameWithSuggestion) {
+  Checked c = check(replaceLine(kValid, 15, "  plugin: test_controler"));
+  expectError(c, c.file + ":15:11: error: controller.plugin", "did you mean 'test_controller'");
+}
+
+TEST(ConfigErrors, MissingRequiredKey) {
+  const std::string text = replaceLine(replaceLine(replaceLine(kValid, 14, "#"), 15, "#"), 16, "#");
+  Checked c = check(text);
+  expectError(c, c.file + ":1:1: error:", "missing required key 'controller'");
+}
+
+TEST(ConfigErrors, EveryErrorReportedInOnePass) {
+  std::string text = replaceLine(replaceLine(kValid, 2, "max_step: 10"), 3, "dt: -1");
+  Checked c = check(text);
+  expectError(c, c.file + ":2:1:", "max_step");
+  expectError(c, c.file + ":3:5:", "dt");
+  EXPECT_NE(c.validate.err.find("2 configuration errors"), std::string::npos) << c.validate.err;
+}
+
+TEST(ConfigErrors, ModelBasedControllerWithoutModel) {
+  std::string text = replaceLine(replaceLine(kValid, 4, "#"), 5, "#");
+  text = replaceLine(replaceLine(text, 6, "#"), 9, "contacts: [{position: [0.05, 0.05]}]");
+  text = replaceLine(text, 10, "markers: [{position: [0.05, 0.075]}]");
+  Checked c = check(text);
+  expectError(c, c.file + ":15:11: error: controller.plugin", "needs a `model:`");
+}
+
+TEST(ConfigErrors, FeatureRejectsMarkerCountAtItsLine) {
+  Checked c = check(replaceLine(kValid, 13, "    expect_markers: 3"));
+  expectError(c, c.file + ":13:21: error: features[0].expect_markers (test_feature)", "3 markers");
+}
+
+TEST(ConfigErrors, MalformedYaml) {
+  Checked c = check(replaceLine(kValid, 9, "contacts: [12, 14"));
+  for (const auto* r : {&c.validate, &c.run}) {
+    EXPECT_EQ(r->status, 2) << r->err;
+    EXPECT_NE(r->err.find(c.file + ":"), std::string::npos) << r->err;
+  }
+}
+
+TEST(ConfigErrors, EmptyMissingAndBinaryFiles) {
+  Checked empty = check("");
+  EXPECT_EQ(empty.validate.status, 2);
+  EXPECT_EQ(empty.run.status, 2);
+  EXPECT_NE(empty.validate.err.find(empty.file), std::string::npos) << empty.validate.err;
+
+  auto missing = test::runCli({"validate", "/nonexistent/pipeline.yaml"});
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("/nonexistent/pipeline.yaml"), std::string::npos) << missing.err;
+  auto missing_run = test::runCli({"run", "/nonexistent/pipeline.yaml"});
+  EXPECT_EQ(missing_run.status, 2);
+
+  std::mt19937 rng(7);
+  std::string bytes(4096, '\0');
+  for (auto& b : bytes) b = static_cast<char>(rng() & 0xff);
+  Checked binary = check(bytes);
+  EXPECT_EQ(binary.validate.status, 2) << binary.validate.err;
+  EXPECT_EQ(binary.run.status, 2) << binary.run.err;
+}
+
+TEST(ConfigErrors, OverrideOfAnUnknownKeyPointsAtTheArgument) {
+  Checked c = check(kValid, {"--set", "controller.gian=2"});
+  expectError(c, "--set #1", "controller.gian");
+  EXPECT_NE(c.validate.err.find("did you mean 'gain'"), std::string::npos) << c.validate.err;
+}
+
+TEST(ConfigErrors, OverrideValuesAreTypeChecked) {
+  Checked c = check(kValid, {"--set", "max_steps=[1,2]"});
+  expectError(c, "--set #1", "max_steps");
+  Checked ok = check(kValid, {"--set", "contacts=[12, 13]", "--set", "max_steps=2"});
+  EXPECT_EQ(ok.validate.status, 0) << ok.validate.err;
+}
+
+TEST(ConfigErrors, UsageErrorsExitTwo) {
+  EXPECT_EQ(test::runCli({"run"}).status, 2);
+  EXPECT_EQ(test::runCli({"run", "a.yaml", "--bogus"}).status, 2);
+  EXPECT_EQ(test::runCli({"frobnicate"}).status, 2);
+  auto help = test::runCli({"run", "--help"});
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--set"), std::string::npos);
+  auto version = test::runCli({"--version"});
+  EXPECT_EQ(version.status, 0);
+  EXPECT_NE(version.out.find("softafford 0."), std::string::npos);
+}
+
+}  // namespace
+}  // namespace softafford

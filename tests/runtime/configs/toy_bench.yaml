@@ -1,0 +1,18 @@
+# Runtime test: bench-style pipeline with a separate sensor and two actuators.
+name: toy_bench
+max_steps: 5
+sensor:
+  plugin: test_sensor
+  drop_every: 2
+actuators:
+  - plugin: test_actuator
+    contacts: [0]
+  - plugin: test_actuator
+    contacts: [1]
+contacts: [{position: [0.0, 0.05]}, {position: [0.1, 0.05]}]
+markers: [{position: [0.05, 0.05]}, {position: [0.05, 0.08]}]
+features:
+  - plugin: test_feature
+controller:
+  plugin: test_controller
+  max_action_norm: 0.0005

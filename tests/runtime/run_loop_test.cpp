@@ -1,0 +1,177 @@
+// End to end with the test-only plugins: runs, logs, summaries, stop criteria, the safety
+// filter and faults.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "cli_runner.hpp"
+
+namespace softafford {
+namespace {
+
+std::string config(const std::string& name) { return std::string(TEST_CONFIG_DIR) + "/" + name; }
+
+struct RunOutcome {
+  test::CliResult cli;
+  std::string dir;
+  YAML::Node summary;
+};
+
+RunOutcome run(const std::string& file, std::vector<std::string> extra = {}) {
+  RunOutcome r;
+  r.dir = test::freshDir("run");
+  std::vector<std::string> args = {"run", config(file), "--out", r.dir, "--plugin-path",
+                                   TEST_PLUGIN_DIR};
+  args.insert(args.end(), extra.begin(), extra.end());
+  r.cli = test::runCli(args);
+  if (std::filesystem::exists(r.dir + "/summary.json")) r.summary = test::readJson(r.dir + "/summary.json");
+  return r;
+}
+
+/// Column `name` of log.csv as numbers.
+std::vector<double> logColumn(const std::string& dir, const std::string& name) {
+  std::istringstream in(test::readFile(dir + "/log.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto col = std::find(header.begin(), header.end(), name) - header.begin();
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (int i = 0; std::getline(row, cell, ','); ++i)
+      if (i == col) values.push_back(cell.empty() ? NAN : std::stod(cell));
+  }
+  return values;
+}
+
+TEST(RunLoop, ModelBasedPipelineConvergesAndWritesEveryOutput) {
+  RunOutcome r = run("toy_model_based.yaml");
+  ASSERT_EQ(r.cli.status, 0) << r.cli.out << r.cli.err;
+  EXPECT_TRUE(r.summary["converged"].as<bool>());
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "feature_error_below");
+  EXPECT_EQ(r.summary["name"].as<std::string>(), "toy_model_based");
+  EXPECT_EQ(r.summary["plugins"]["model"].as<std::string>(), "test_model");
+  EXPECT_EQ(r.summary["plugins"]["controller"].as<std::string>(), "test_controller");
+  EXPECT_FALSE(r.summary["version"]["commit"].as<std::string>().empty());
+  const int steps = r.summary["steps"].as<int>();
+  EXPECT_GT(steps, 3);
+  EXPECT_LT(steps, 400);
+  // Every feature component within its bound: both markers within 1e-5 m of their targets.
+  EXPECT_LT(r.summary["marker_rmse_m"].as<double>(), 1e-5);
+  EXPECT_LT(r.summary["final_loss"].as<double>(), 2 * 0.5 * 4 * 1e-10);
+  EXPECT_GT(r.summary["max_strain"].as<double>(), 1.0);
+  for (const char* stage : {"sense", "features", "control", "safety", "actuate", "model", "world"})
+    EXPECT_GE(r.summary["timing_ms"][stage]["p95"].as<double>(), 0.0) << stage;
+  EXPECT_GT(r.summary["loop_rate_hz"].as<double>(), 0.0);
+  // One log row per applied action, plus the header.
+  EXPECT_EQ(test::lineCount(r.dir + "/log.csv"), steps + 1);
+  const auto loss = logColumn(r.dir, "loss");
+  ASSERT_EQ(static_cast<int>(loss.size()), steps);
+  EXPECT_LT(loss.back(), 0.01 * loss.front());
+  // The resolved config has the defaults filled in and is itself a valid pipeline.
+  const std::string resolved = test::readFile(r.dir + "/config.resolved.yaml");
+  EXPECT_NE(resolved.find("sensor_timeout"), std::string::npos);
+  EXPECT_NE(resolved.find("hold_steps"), std::string::npos);
+  auto again = test::runCli({"validate", r.dir + "/config.resolved.yaml", "--plugin-path", TEST_PLUGIN_DIR});
+  EXPECT_EQ(again.status, 0) << again.err;
+}
+
+TEST(RunLoop, ModelFreeControllerRunsWithoutAModel) {
+  RunOutcome r = run("toy_model_free.yaml");
+  ASSERT_EQ(r.cli.status, 0) << r.cli.err;
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "loss_reduction");
+  EXPECT_LT(r.summary["final_loss"].as<double>(), 1e-6 * r.summary["initial_loss"].as<double>());
+}
+
+TEST(RunLoop, StopsOnLossBelow) {
+  RunOutcome r = run("toy_model_based.yaml", {"--set", "stop={loss_below: 1.0e-8}"});
+  ASSERT_EQ(r.cli.status, 0) << r.cli.err;
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "loss_below");
+  EXPECT_LT(r.summary["final_loss"].as<double>(), 1e-8);
+}
+
+TEST(RunLoop, MaxStepsMeansTaskNotAchieved) {
+  RunOutcome r = run("toy_model_based.yaml", {"--set", "max_steps=3"});
+  EXPECT_EQ(r.cli.status, 1) << r.cli.err;
+  EXPECT_FALSE(r.summary["converged"].as<bool>());
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "max_steps");
+  EXPECT_EQ(r.summary["steps"].as<int>(), 3);
+}
+
+TEST(RunLoop, HoldStepsRequiresConsecutiveSteps) {
+  RunOutcome once = run("toy_model_based.yaml");
+  RunOutcome held = run("toy_model_based.yaml", {"--set", "stop.hold_steps=5"});
+  ASSERT_EQ(held.cli.status, 0) << held.cli.err;
+  EXPECT_EQ(held.summary["steps"].as<int>(), once.summary["steps"].as<int>() + 4);
+}
+
+TEST(SafetyFilter, ClampsAnOversizedActionToTheNormBound) {
+  RunOutcome r = run("toy_model_based.yaml",
+              {"--set", "controller.inject=oversize", "--set", "max_steps=5"});
+  EXPECT_EQ(r.cli.status, 1) << r.cli.err;
+  EXPECT_EQ(r.summary["clamped_actions"].as<int>(), 10);  // 2 contacts x 5 steps
+  const auto x = logColumn(r.dir, "action0_x"), y = logColumn(r.dir, "action0_y");
+  ASSERT_EQ(x.size(), 5u);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(std::hypot(x[i], y[i]), 0.001, 1e-12);
+}
+
+TEST(SafetyFilter, RejectsNaNAndStopsTheActuators) {
+  const std::string record = test::freshDir("rec") + "/arm.txt";
+  RunOutcome r = run("toy_bench.yaml", {"--set", "controller.inject=nan", "--set",
+                                 "controller.inject_after=2", "--set",
+                                 "actuators[0].record=" + record});
+  EXPECT_EQ(r.cli.status, 3) << r.cli.err;
+  EXPECT_NE(r.summary["stop_reason"].as<std::string>().find("non-finite"), std::string::npos);
+  EXPECT_EQ(r.summary["steps"].as<int>(), 2);
+  const std::string log = test::readFile(record);
+  EXPECT_EQ(log, "command 0.000500\ncommand 0.000500\nstop\n") << log;
+}
+
+TEST(SafetyFilter, StopsOnAStaleSensor) {
+  RunOutcome r = run("toy_model_based.yaml",
+              {"--set", "world.stale_after=3", "--set", "world.sensor_timeout=0.025"});
+  EXPECT_EQ(r.cli.status, 3) << r.cli.err;
+  const std::string reason = r.summary["stop_reason"].as<std::string>();
+  EXPECT_NE(reason.find("stale"), std::string::npos) << reason;
+  // Frames stop after command 3; the newest frame is then from t = 0.03, stale after 0.055.
+  EXPECT_EQ(r.summary["steps"].as<int>(), 6);
+}
+
+TEST(RunLoop, ActuatorFaultStopsTheRun) {
+  RunOutcome r = run("toy_model_based.yaml", {"--set", "world.fault_after=4"});
+  EXPECT_EQ(r.cli.status, 3) << r.cli.err;
+  EXPECT_NE(r.summary["stop_reason"].as<std::string>().find("injected fault"), std::string::npos);
+  EXPECT_EQ(r.summary["steps"].as<int>(), 4);
+  // Nothing is lost from the log: every applied step is there.
+  EXPECT_EQ(test::lineCount(r.dir + "/log.csv"), 4 + 1);
+}
+
+TEST(RunLoop, InvalidMarkersHoldTheirLastValidValue) {
+  RunOutcome r = run("toy_bench.yaml");
+  EXPECT_EQ(r.cli.status, 1) << r.cli.err;
+  const auto x = logColumn(r.dir, "marker0_x"), valid = logColumn(r.dir, "marker0_valid");
+  ASSERT_EQ(x.size(), 5u);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_DOUBLE_EQ(x[i], 0.05);  // never 1e9
+  EXPECT_EQ(valid[1], 0.0);
+  EXPECT_EQ(valid[0], 1.0);
+}
+
+TEST(RunLoop, AffordanceStageScoresTheConfiguredContacts) {
+  RunOutcome r = run("toy_model_based.yaml", {"--set", "affordance={metric: {plugin: test_affordance}}",
+                                       "--set", "max_steps=1"});
+  ASSERT_TRUE(r.summary["affordance"]) << r.cli.err;
+  // Analytic: markers 7 = (0.05, 0.025), 17 = (0.05, 0.075) (4x4 cells of 0.025 m); contacts
+  // 12 = (0.05, 0.05), 14 = (0.1, 0.05); error -0.004 in x for both markers; radius 0.001.
+  auto w = [](double dx, double dy) { return std::exp(-(dx * dx + dy * dy) / (0.05 * 0.05)); };
+  const double c0 = w(0.0, -0.025) + w(0.0, 0.025), c1 = w(-0.05, -0.025) + w(-0.05, 0.025);
+  const double expected = 0.001 * 0.004 * (c0 + c1);
+  EXPECT_NEAR(r.summary["affordance"]["score"].as<double>(), expected, 1e-12);
+}
+
+}  // namespace
+}  // namespace softafford
