@@ -11,10 +11,6 @@
 
 namespace softafford {
 
-bool embedPoint(const Mesh& mesh, const Vector& point, EmbeddedPoint& out, double tolerance) {
-  return PointLocator(mesh).locate(point, out, tolerance);
-}
-
 std::vector<EmbeddedPoint> resolvePointRefs(const Mesh& mesh, const Value& refs) {
   std::vector<Value> single;
   const std::vector<Value>* items = nullptr;

@@ -15,6 +15,8 @@ namespace {
 
 using Eigen::Vector3d;
 
+constexpr double kCellMargin = 1e-9;  // relative to the cell size
+
 struct Candidate {
   double score = std::numeric_limits<double>::infinity();  ///< < 0: depth inside; else distance
   std::array<double, 4> weights = {0, 0, 0, 0};
@@ -100,6 +102,46 @@ Candidate againstSimplex(const Vector3d& p, const std::array<Vector3d, 4>& x) {
   return out;
 }
 
+/// The element nearest to a point among those considered.
+struct Nearest {
+  Candidate best;
+  int element = -1;
+
+  void consider(const Mesh& mesh, int e, const Vector3d& p) {
+    std::array<Vector3d, 4> x;
+    for (int a = 0; a < mesh.nodesPerElement(); ++a)
+      x[a] = detail::nodePosition3(mesh, mesh.elements(e, a));
+    Candidate c;
+    if (mesh.element_type == ElementType::Tetrahedron) {
+      c = againstSimplex<3>(p, x);
+    } else if (mesh.dimension == 2) {
+      c = againstSimplex<2>(p, x);
+    } else {
+      const auto w = closestOnTriangle(p, x[0], x[1], x[2]);
+      c.weights = {w[0], w[1], w[2], 0};
+      c.score = (p - (w[0] * x[0] + w[1] * x[1] + w[2] * x[2])).norm();
+    }
+    if (c.score < best.score) {
+      best = c;
+      element = e;
+    }
+  }
+
+  bool finish(const Mesh& mesh, double tolerance, EmbeddedPoint& out) const {
+    if (element < 0 || !(best.score <= tolerance)) return false;
+    const int k = mesh.nodesPerElement();
+    out.nodes.clear();
+    out.weights.clear();
+    double sum = 0;
+    for (int a = 0; a < k; ++a) sum += std::max(0.0, best.weights[a]);
+    for (int a = 0; a < k; ++a) {
+      out.nodes.push_back(mesh.elements(element, a));
+      out.weights.push_back(std::max(0.0, best.weights[a]) / sum);
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 PointLocator::PointLocator(const Mesh& mesh) : mesh_(mesh), dimension_(mesh.dimension) {
@@ -118,12 +160,32 @@ PointLocator::PointLocator(const Mesh& mesh) : mesh_(mesh), dimension_(mesh.dime
   }
   const Vector3d extent = hi - lo;
   const double diagonal = extent.norm();
-  // Cell size for about one element per cell, over the axes the mesh actually spans.
+  // The cell size is the elements' mean bounding-box extent (so an element overlaps about 8
+  // cells at most) but no smaller than one element per cell on average.
+  const int k_nodes = mesh.nodesPerElement();
+  const auto elementBox = [&](int e, Vector3d& elo, Vector3d& ehi) {
+    elo = ehi = detail::nodePosition3(mesh, mesh.elements(e, 0));
+    for (int a = 1; a < k_nodes; ++a) {
+      const Vector3d x = detail::nodePosition3(mesh, mesh.elements(e, a));
+      elo = elo.cwiseMin(x);
+      ehi = ehi.cwiseMax(x);
+    }
+  };
+  double mean_extent = 0;
+  for (int e = 0; e < elements; ++e) {
+    Vector3d elo, ehi;
+    elementBox(e, elo, ehi);
+    mean_extent += (ehi - elo).maxCoeff() / elements;
+  }
   double spanned = 1.0;
   int axes = 0;
   for (int k = 0; k < 3; ++k)
-    if (extent[k] > 1e-12 * diagonal) spanned *= extent[k], ++axes;
+    if (extent[k] > 1e-12 * diagonal) {
+      spanned *= extent[k];
+      ++axes;
+    }
   double size = axes == 0 ? 1.0 : std::pow(spanned / elements, 1.0 / axes);
+  if (mean_extent > size) size = mean_extent;
   for (;;) {
     double total = 1;
     for (int k = 0; k < 3; ++k) {
@@ -139,36 +201,33 @@ PointLocator::PointLocator(const Mesh& mesh) : mesh_(mesh), dimension_(mesh.dime
   upper_ = hi;
   for (int k = 0; k < 3; ++k) cell_size_[k] = cells_[k] > 1 ? extent[k] / cells_[k] : 1.0;
 
-  const auto cellOf = [&](double x, int k) {
-    const double c = std::floor((x - lower_[k]) / cell_size_[k]);
-    return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(cells_[k] - 1)));
+  // Each element is listed in the cells its bounding box overlaps, shrunk by kCellMargin
+  // cell sizes so that a box ending on a cell boundary is not listed in the next cell too;
+  // queries pad their range by twice that margin.
+  const auto forCells = [&](int e, auto&& visit) {
+    Vector3d elo, ehi;
+    elementBox(e, elo, ehi);
+    int r[6];
+    for (int k = 0; k < 3; ++k) {
+      r[k] = cellOf(elo[k], k);
+      r[k + 3] = std::max(r[k], cellOf(ehi[k] - kCellMargin * cell_size_[k], k));
+    }
+    for (int z = r[2]; z <= r[5]; ++z)
+      for (int y = r[1]; y <= r[4]; ++y)
+        for (int x = r[0]; x <= r[3]; ++x) visit((z * cells_[1] + y) * cells_[0] + x);
   };
   const int total = cells_.prod();
   cell_start_.assign(total + 1, 0);
-  std::vector<std::array<int, 6>> ranges(elements);
-  for (int e = 0; e < elements; ++e) {
-    Vector3d elo = Vector3d::Constant(std::numeric_limits<double>::infinity()), ehi = -elo;
-    for (int a = 0; a < mesh.nodesPerElement(); ++a) {
-      const Vector3d x = detail::nodePosition3(mesh, mesh.elements(e, a));
-      elo = elo.cwiseMin(x);
-      ehi = ehi.cwiseMax(x);
-    }
-    auto& r = ranges[e];
-    for (int k = 0; k < 3; ++k) r[k] = cellOf(elo[k], k), r[k + 3] = cellOf(ehi[k], k);
-    for (int z = r[2]; z <= r[5]; ++z)
-      for (int y = r[1]; y <= r[4]; ++y)
-        for (int x = r[0]; x <= r[3]; ++x) ++cell_start_[(z * cells_[1] + y) * cells_[0] + x + 1];
-  }
+  for (int e = 0; e < elements; ++e) forCells(e, [&](int c) { ++cell_start_[c + 1]; });
   for (int c = 0; c < total; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_elements_.resize(cell_start_[total]);
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (int e = 0; e < elements; ++e) {
-    const auto& r = ranges[e];
-    for (int z = r[2]; z <= r[5]; ++z)
-      for (int y = r[1]; y <= r[4]; ++y)
-        for (int x = r[0]; x <= r[3]; ++x)
-          cell_elements_[fill[(z * cells_[1] + y) * cells_[0] + x]++] = e;
-  }
+  for (int e = 0; e < elements; ++e) forCells(e, [&](int c) { cell_elements_[fill[c]++] = e; });
+}
+
+int PointLocator::cellOf(double x, int axis) const {
+  const double c = std::floor((x - lower_[axis]) / cell_size_[axis]);
+  return static_cast<int>(std::clamp(c, 0.0, static_cast<double>(cells_[axis] - 1)));
 }
 
 bool PointLocator::locate(const Vector& point, EmbeddedPoint& out, double tolerance) const {
@@ -180,11 +239,10 @@ bool PointLocator::locate(const Vector& point, EmbeddedPoint& out, double tolera
   p.head(dimension_) = point;
   int range[6];
   for (int k = 0; k < 3; ++k) {
-    const double lo = std::floor((p[k] - tolerance - lower_[k]) / cell_size_[k]);
-    const double hi = std::floor((p[k] + tolerance - lower_[k]) / cell_size_[k]);
     if (p[k] + tolerance < lower_[k] || p[k] - tolerance > upper_[k]) return false;
-    range[k] = static_cast<int>(std::clamp(lo, 0.0, cells_[k] - 1.0));
-    range[k + 3] = static_cast<int>(std::clamp(hi, 0.0, cells_[k] - 1.0));
+    const double pad = std::max(tolerance, 2 * kCellMargin * cell_size_[k]);
+    range[k] = cellOf(p[k] - pad, k);
+    range[k + 3] = cellOf(p[k] + pad, k);
   }
   std::vector<int> candidates;
   for (int z = range[2]; z <= range[5]; ++z)
@@ -197,37 +255,34 @@ bool PointLocator::locate(const Vector& point, EmbeddedPoint& out, double tolera
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
 
-  Candidate best;
-  int best_element = -1;
-  const int k = mesh_.nodesPerElement();
-  for (int e : candidates) {
-    std::array<Vector3d, 4> x;
-    for (int a = 0; a < k; ++a) x[a] = detail::nodePosition3(mesh_, mesh_.elements(e, a));
-    Candidate c;
-    if (mesh_.element_type == ElementType::Tetrahedron) {
-      c = againstSimplex<3>(p, x);
-    } else if (dimension_ == 2) {
-      c = againstSimplex<2>(p, x);
-    } else {
-      const auto w = closestOnTriangle(p, x[0], x[1], x[2]);
-      c.weights = {w[0], w[1], w[2], 0};
-      c.score = (p - (w[0] * x[0] + w[1] * x[1] + w[2] * x[2])).norm();
+  Nearest nearest;
+  for (int e : candidates) nearest.consider(mesh_, e, p);
+  return nearest.finish(mesh_, tolerance, out);
+}
+
+bool embedPoint(const Mesh& mesh, const Vector& point, EmbeddedPoint& out, double tolerance) {
+  // One point: a scan with a bounding-box test is cheaper than building a PointLocator.
+  if (point.size() != mesh.dimension)
+    throw std::invalid_argument("embedPoint: point has " + std::to_string(point.size()) +
+                                " coordinates, the mesh is " + std::to_string(mesh.dimension) +
+                                "D");
+  if (!point.allFinite() || !(tolerance >= 0)) return false;
+  Vector3d p = Vector3d::Zero();
+  p.head(mesh.dimension) = point;
+  const Vector3d lo = p.array() - tolerance, hi = p.array() + tolerance;
+  Nearest nearest;
+  const int k = mesh.nodesPerElement();
+  for (int e = 0; e < mesh.elementCount(); ++e) {
+    Vector3d elo = detail::nodePosition3(mesh, mesh.elements(e, 0)), ehi = elo;
+    for (int a = 1; a < k; ++a) {
+      const Vector3d x = detail::nodePosition3(mesh, mesh.elements(e, a));
+      elo = elo.cwiseMin(x);
+      ehi = ehi.cwiseMax(x);
     }
-    if (c.score < best.score) {
-      best = c;
-      best_element = e;
-    }
+    if ((ehi.array() >= lo.array()).all() && (elo.array() <= hi.array()).all())
+      nearest.consider(mesh, e, p);
   }
-  if (best_element < 0 || !(best.score <= tolerance)) return false;
-  out.nodes.clear();
-  out.weights.clear();
-  double sum = 0;
-  for (int a = 0; a < k; ++a) sum += std::max(0.0, best.weights[a]);
-  for (int a = 0; a < k; ++a) {
-    out.nodes.push_back(mesh_.elements(best_element, a));
-    out.weights.push_back(std::max(0.0, best.weights[a]) / sum);
-  }
-  return true;
+  return nearest.finish(mesh, tolerance, out);
 }
 
 }  // namespace softafford

@@ -111,6 +111,30 @@ TEST(EmbedPoint, LargeTetMeshAgreesWithGeometry) {
   expectEmbedsRandomPoints(m, Vector3(0, 0, 0), Vector3(0.27, 0.27, 0.27), 2000);
 }
 
+TEST(EmbedPoint, ScanAndLocatorAgree) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> coordinate(-0.02, 0.12);
+  for (const Mesh& m : {makeRectangle(0.1, 0.1, 0.01), makeBox(0.1, 0.1, 0.1, 0.02),
+                        makeRectangleSurface(0.1, 0.1, 0.01)}) {
+    const PointLocator locator(m);
+    int inside = 0;
+    for (int i = 0; i < 400; ++i) {
+      Vector x(m.dimension);
+      for (int k = 0; k < m.dimension; ++k) x[k] = coordinate(random);
+      if (m.isSurface()) x[2] *= 0.05;
+      const double tolerance = i % 2 ? 1e-9 : 3e-3;
+      EmbeddedPoint a, b;
+      const bool found = embedPoint(m, x, a, tolerance);
+      ASSERT_EQ(found, locator.locate(x, b, tolerance)) << x.transpose();
+      if (!found) continue;
+      ++inside;
+      EXPECT_LE((reproduce(m, a) - reproduce(m, b)).norm(), 1e-12) << x.transpose();
+      EXPECT_LE((reproduce(m, a) - x).norm(), tolerance * (1 + 1e-9)) << x.transpose();
+    }
+    EXPECT_GT(inside, 50);
+  }
+}
+
 TEST(PointRefs, NodeIndicesAndPositions) {
   const Mesh m = makeRectangle(0.1, 0.1, 0.01);
   const Value refs = rooted(

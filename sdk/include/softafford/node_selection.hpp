@@ -31,7 +31,8 @@ struct EmbeddedPoint {
 /// `tolerance` (m) of it; for planar and tet meshes a point outside the mesh but within
 /// `tolerance` of it is snapped to the closest point of the nearest element (so the weights
 /// reproduce the snapped point). Returns false if the point lies outside the mesh (or is
-/// not finite). Builds a PointLocator each call: use one PointLocator for many points.
+/// not finite). Scans every element (a bounding-box test each); for many points use a
+/// PointLocator (point_locator.hpp).
 bool embedPoint(const Mesh& mesh, const Vector& point, EmbeddedPoint& out, double tolerance = 1e-9);
 
 /// Resolves a PointRefs value (list of node indices or {position: [..]}) to embedded points.

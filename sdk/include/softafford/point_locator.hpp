@@ -27,6 +27,8 @@ class PointLocator {
   const Mesh& mesh() const { return mesh_; }
 
  private:
+  int cellOf(double x, int axis) const;  ///< clamped to the grid
+
   const Mesh& mesh_;
   int dimension_ = 0;
   Eigen::Vector3d lower_ = Eigen::Vector3d::Zero();  ///< bounding box of the nodes
