@@ -9,3 +9,7 @@ gtest_discover_tests(fem_material_tests)
 add_executable(fem_cook_membrane_tests cook_membrane_test.cpp)
 target_link_libraries(fem_cook_membrane_tests PRIVATE softafford_fem_impl GTest::gtest_main)
 gtest_discover_tests(fem_cook_membrane_tests)
+
+add_executable(fem_jacobian_tests jacobian_test.cpp)
+target_link_libraries(fem_jacobian_tests PRIVATE softafford_fem_impl GTest::gtest_main)
+gtest_discover_tests(fem_jacobian_tests)

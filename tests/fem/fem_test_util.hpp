@@ -1,6 +1,7 @@
 // Meshes and helpers shared by the fem tests.
 #pragma once
 
+#include <Eigen/LU>
 #include <cmath>
 
 #include "fem_model.hpp"
