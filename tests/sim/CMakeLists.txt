@@ -12,3 +12,14 @@ gtest_discover_tests(sim_grasp_test)
 add_executable(sim_vtk_writer_test vtk_writer_test.cpp)
 target_link_libraries(sim_vtk_writer_test PRIVATE SoftAfford::sdk GTest::gtest_main)
 gtest_discover_tests(sim_vtk_writer_test)
+
+# These run on the pd model (plugins/pd).
+add_executable(sim_tissue_world_test sim_tissue_world_test.cpp)
+target_link_libraries(sim_tissue_world_test PRIVATE softafford_sim_tissue_impl softafford_pd_impl
+                      GTest::gtest_main)
+gtest_discover_tests(sim_tissue_world_test)
+
+add_executable(sim_jacobian_transpose_test jacobian_transpose_test.cpp)
+target_link_libraries(sim_jacobian_transpose_test PRIVATE softafford_jacobian_transpose_impl
+                      softafford_pd_impl GTest::gtest_main)
+gtest_discover_tests(sim_jacobian_transpose_test)

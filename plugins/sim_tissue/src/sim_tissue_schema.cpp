@@ -24,6 +24,9 @@ std::shared_ptr<const ParameterSchema> simTissueSchema() {
       .doc(
           "model steps per control period; dynamic: must equal dt / (the model's time "
           "step), which it defaults to; quasi_static: default 1");
+  schema->real("damping").unit("1/s").defaultValue(0.0).min(0.0).doc(
+      "mass-proportional (Rayleigh alpha) damping of the world's dynamic steps: after each "
+      "step the velocities are divided by 1 + damping * h (SOFA plant: 0.1)");
   schema->real("grasp_radius")
       .unit("m")
       .defaultValue(0.0051)

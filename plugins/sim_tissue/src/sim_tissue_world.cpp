@@ -38,6 +38,7 @@ SimTissueOptions simTissueOptions(const Value& params, const PluginContext& cont
   options.quasi_static = params.getString("dynamics") == "quasi_static";
   if (params.has("substeps")) options.substeps = static_cast<int>(params.getInt("substeps"));
   options.control_dt = context.dt;
+  options.damping = params.getReal("damping");
   options.grasp.radius = params.getReal("grasp_radius");
   options.grasp.boundary_only = params.getBool("grasp_boundary_only");
   options.markers.sigma = params.getReal("noise_sigma");
@@ -213,6 +214,10 @@ void SimTissueWorld::advanceTo(double t) {
     const SolveReport report =
         options_.quasi_static ? model_->solveStatic(action) : model_->step(action);
     ++steps_taken_;
+    if (!options_.quasi_static && options_.damping > 0.0) {
+      const Vector damped = model_->velocities() / (1.0 + options_.damping * substep_dt_);
+      model_->setState(model_->positions(), damped);
+    }
     sim_time_ = start_time + (s + 1) * substep_dt_;
     if (tool_offset_.size() > 0) tool_offset_ += per_step;
     if (!model_->positions().allFinite())

@@ -32,6 +32,7 @@ std::shared_ptr<DeformationModel> createDeformationModel(PluginFactory* factory,
 struct SimTissueOptions {
   bool quasi_static = false;
   std::optional<int> substeps;  ///< per control period (see the schema)
+  double damping = 0.0;         ///< 1/s, mass-proportional, dynamic steps only
   double control_dt = 0.01;     ///< s
   GraspOptions grasp;           ///< radius, boundary_only (fixed nodes come from the model)
   MarkerStreamOptions markers;  ///< rate defaults to 1 / control_dt
