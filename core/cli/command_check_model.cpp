@@ -1,20 +1,67 @@
-// `softafford check-model CONFIG [--out DIR] [--against PLUGIN]`.
+// `softafford check-model CONFIG [--out DIR] [--against PLUGIN]`: the model section of a
+// pipeline, with its contacts, checked against finite differences (and another model).
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
+#include "check_model.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
+#include "pipeline.hpp"
+#include "run_logger.hpp"
+#include "run_outputs.hpp"
 
 namespace softafford::cli {
+namespace {
+
+constexpr const char* kHelp =
+    "usage: softafford check-model CONFIG [--out DIR] [--set KEY=VALUE]... [--plugin-path DIR]...\n"
+    "Builds the pipeline's `model:` with its `contacts:` and writes DIR/check.json:\n"
+    "jacobian_fd_max_rel_error (step and static Jacobians vs central finite differences of\n"
+    "the converged maps), vjp_rel_error, solver_iterations, timing_ms, nodes, elements.\n"
+    "Exit status 0 when every check passed its tolerance, 1 otherwise, 2 config error.\n";
+
+/// Tolerances of the pass/fail verdict (the issue's: 1e-5 for J, 1e-8 for the VJP).
+constexpr double kJacobianTolerance = 1e-5;
+constexpr double kVjpTolerance = 1e-8;
+
+}  // namespace
 
 int commandCheckModel(int argc, char** argv) {
-  constexpr const char* kHelp =
-      "usage: softafford check-model CONFIG [--out DIR] [--against fem] [--set KEY=VALUE]...\n"
-      "Checks the pipeline's model: Jacobians vs finite differences, VJP, timings.\n";
   return guarded(kHelp, [&]() -> int {
-    const Arguments args = parseArguments(argc, argv, 2,
-                                          {"--out", "--against", "--set", "--plugin-path"});
+    const Arguments args =
+        parseArguments(argc, argv, 2, {"--out", "--set", "--plugin-path", "--verbose"});
     if (args.help) return std::fputs(kHelp, stdout), 0;
-    throw UsageError("check-model is not available yet in this build");
+    if (args.positional.size() != 1) throw UsageError("expected one CONFIG");
+    core::RunLogger logger(args.verbose);
+    core::PluginRegistry registry(core::PluginRegistry::defaultSearchPath(args.plugin_paths),
+                                  logger);
+    core::PipelineConfig config =
+        core::loadPipelineConfig(args.positional[0], args.overrides, registry);
+    const Value& root = config.root;
+    if (!root.has("model")) throw root.error("check-model needs a `model:` section", "pipeline");
+    registry.context().dt = root.getReal("dt");
+    registry.context().seed = static_cast<std::uint64_t>(root.getInt("seed"));
+    registry.context().config_dir = config.base_dir;
+    auto model = registry.create<DeformationModel>(root.at("model"), PluginKind::DeformationModel);
+    model->setContacts(core::resolveContactNodes(*model, root.at("contacts")));
+
+    core::CheckModelOptions options;
+    options.seed = registry.context().seed;
+    const core::CheckModelReport report = core::checkModel(*model, options);
+    const std::string json = core::checkModelJson(report);
+    const std::string dir =
+        args.out_dir ? *args.out_dir : core::freshRunDirectory(root.getString("name") + "-check");
+    std::filesystem::create_directories(dir);
+    std::ofstream(std::filesystem::path(dir) / "check.json") << json << "\n";
+    std::printf("%s\n", json.c_str());
+    const bool passed = report.step.ran && report.statics.ran &&
+                        report.step.jacobian_fd_max_rel_error <= kJacobianTolerance &&
+                        report.statics.jacobian_fd_max_rel_error <= kJacobianTolerance &&
+                        report.step.vjp_rel_error <= kVjpTolerance &&
+                        report.statics.vjp_rel_error <= kVjpTolerance;
+    std::printf("check-model: %s (outputs in %s)\n", passed ? "passed" : "FAILED", dir.c_str());
+    return passed ? 0 : 1;
   });
 }
 

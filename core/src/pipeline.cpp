@@ -80,6 +80,23 @@ ControlLimits readLimits(const Value& controller) {
 
 }  // namespace
 
+NodeList resolveContactNodes(const DeformationModel& model, const Value& contacts,
+                             Vector* rest_positions) {
+  const ResolvedPoints points = resolveOnModel(model, contacts);
+  const int d = model.dimension();
+  NodeList nodes;
+  Vector rest(points.rest.size());
+  for (std::size_t k = 0; k < points.embedded.size(); ++k) {
+    const EmbeddedPoint& point = points.embedded[k];
+    nodes.push_back(point.nodes.size() == 1
+                        ? point.nodes[0]
+                        : nearestNode(model.mesh(), points.rest.segment(d * k, d)));
+    rest.segment(d * k, d) = model.mesh().node(nodes.back());
+  }
+  if (rest_positions) *rest_positions = rest;
+  return nodes;
+}
+
 std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& registry) {
   auto pipeline = std::make_unique<Pipeline>();
   Pipeline& p = *pipeline;
@@ -116,19 +133,8 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
   ResolvedPoints contact_points, marker_points;
   if (p.model) {
     p.dimension = p.model->dimension();
-    contact_points = resolveOnModel(*p.model, contacts);
+    p.contact_nodes = resolveContactNodes(*p.model, contacts, &contact_points.rest);
     marker_points = resolveOnModel(*p.model, markers);
-    for (std::size_t k = 0; k < contact_points.embedded.size(); ++k) {
-      const EmbeddedPoint& point = contact_points.embedded[k];
-      // A contact is a node: a position between nodes grasps the nearest one.
-      p.contact_nodes.push_back(point.nodes.size() == 1
-                                    ? point.nodes[0]
-                                    : nearestNode(p.model->mesh(),
-                                                  contact_points.rest.segment(p.dimension * k,
-                                                                              p.dimension)));
-      contact_points.rest.segment(p.dimension * k, p.dimension) =
-          p.model->mesh().node(p.contact_nodes.back());
-    }
     try {
       p.model->setContacts(p.contact_nodes);
     } catch (const ConfigError&) {

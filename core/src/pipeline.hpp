@@ -46,6 +46,11 @@ struct Pipeline {
   int markerCount() const { return static_cast<int>(marker_rest.size()) / dimension; }
 };
 
+/// The model nodes of the pipeline's `contacts:` (a position grasps the nearest node), and
+/// their rest positions (d*l). Throws ConfigError at the entry.
+NodeList resolveContactNodes(const DeformationModel& model, const Value& contacts,
+                             Vector* rest_positions = nullptr);
+
 /// Builds every plugin of a validated config and wires contacts, markers and features.
 /// Throws ConfigError (anchored in the YAML) or RuntimeFault.
 std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& registry);
