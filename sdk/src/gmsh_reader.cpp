@@ -116,6 +116,194 @@ MshContents parseSections(MshText& text) {
   return contents;
 }
 
+/// Turns parsed contents into a checked Mesh, step by step; every failure names the file, the
+/// line and the node or element id.
+class Assembler {
+ public:
+  Assembler(const std::string& path, const MshContents& contents, const GmshOptions& options)
+      : path_(path), contents_(contents), options_(options) {}
+
+  Mesh run(std::string* notes) {
+    indexNodes();
+    chooseElementType();
+    collectElements();
+    checkSkippedTriangles();
+    Mesh mesh = toMesh();
+    checkShapes(mesh);
+    validateMesh(mesh, path_);
+    if (notes) *notes = describe(mesh);
+    return mesh;
+  }
+
+ private:
+  [[noreturn]] void failAt(int line, const std::string& message) const {
+    throw MeshError(path_ + ":" + std::to_string(line) + ": " + message);
+  }
+  std::string elementName(const detail::MshElement& e) const {
+    return "element " + std::to_string(e.id) + " (" + (e.type == 4 ? "tetrahedron" : "triangle");
+  }
+
+  /// Finite coordinates and unique ids.
+  void indexNodes() {
+    position_of_.reserve(contents_.nodes.size());
+    for (int i = 0; i < static_cast<int>(contents_.nodes.size()); ++i) {
+      const detail::MshNode& node = contents_.nodes[i];
+      for (int k = 0; k < 3; ++k)
+        if (!std::isfinite(node.x[k]))
+          failAt(node.line, "node " + std::to_string(node.id) + ": coordinate " + "xyz"[k] +
+                                " is NaN or infinite");
+      const auto [it, inserted] = position_of_.emplace(node.id, i);
+      if (!inserted)
+        failAt(node.line, "node id " + std::to_string(node.id) + " defined twice (first at line " +
+                              std::to_string(contents_.nodes[it->second].line) + ")");
+    }
+  }
+
+  /// The highest dimension present, which must be all tets or all triangles.
+  void chooseElementType() {
+    int top = -1;
+    for (const auto& e : contents_.elements) top = std::max(top, e.type == 4 ? 3 : 2);
+    for (const auto& [type, skipped] : contents_.skipped)
+      if (const auto* known = detail::mshElementType(type)) top = std::max(top, known->dimension);
+    if (top < 2) {
+      std::string found;
+      for (const auto& [type, skipped] : contents_.skipped)
+        found += (found.empty() ? "" : ", ") + detail::mshTypeDescription(type, skipped.count);
+      throw MeshError(path_ + ": no elements: the file has no triangles or tetrahedra" +
+                      (found.empty() ? std::string() : " (found " + found + ")"));
+    }
+    for (const auto& [type, skipped] : contents_.skipped) {
+      const auto* known = detail::mshElementType(type);
+      if (known && known->dimension == top)
+        failAt(skipped.first_line,
+               detail::mshTypeDescription(type, skipped.count) + ": only " +
+                   (top == 3 ? "4-node tetrahedra (type 4)" : "3-node triangles (type 2)") +
+                   " are supported at the mesh's top dimension; dropping these would leave holes");
+    }
+    kept_type_ = top == 3 ? 4 : 2;
+  }
+
+  /// Kept elements: defined, distinct node ids; marks the nodes they use.
+  void collectElements() {
+    used_.assign(contents_.nodes.size(), 0);
+    for (const auto& e : contents_.elements) {
+      if (e.type != kept_type_) continue;
+      const int k = e.type == 4 ? 4 : 3;
+      for (int a = 0; a < k; ++a) {
+        if (!position_of_.count(e.nodes[a]))
+          failAt(e.line,
+                 elementName(e) + "): node id " + std::to_string(e.nodes[a]) + " is not defined");
+        for (int b = 0; b < a; ++b)
+          if (e.nodes[b] == e.nodes[a])
+            failAt(e.line,
+                   elementName(e) + "): node id " + std::to_string(e.nodes[a]) + " appears twice");
+      }
+      for (int a = 0; a < k; ++a) used_[position_of_.at(e.nodes[a])] = 1;
+      kept_.push_back(&e);
+    }
+  }
+
+  /// Triangles of a tet mesh are skipped, but only if they lie on the tets.
+  void checkSkippedTriangles() {
+    if (kept_type_ != 4) return;
+    for (const auto& e : contents_.elements) {
+      if (e.type != 2) continue;
+      ++skipped_triangles_;
+      for (int a = 0; a < 3; ++a) {
+        const auto it = position_of_.find(e.nodes[a]);
+        if (it == position_of_.end() || !used_[it->second])
+          failAt(e.line, elementName(e) + "): node id " + std::to_string(e.nodes[a]) +
+                             " is not a node of any tetrahedron; a file mixing tetrahedra with "
+                             "separate triangles is an unusable mix of dimensions");
+      }
+    }
+  }
+
+  /// Used nodes renumbered in id order, scaled and translated.
+  Mesh toMesh() {
+    for (int i = 0; i < static_cast<int>(used_.size()); ++i)
+      if (used_[i]) order_.push_back(i);
+    std::sort(order_.begin(), order_.end(),
+              [&](int a, int b) { return contents_.nodes[a].id < contents_.nodes[b].id; });
+    std::vector<int> new_index(contents_.nodes.size(), -1);
+    for (int i = 0; i < static_cast<int>(order_.size()); ++i) new_index[order_[i]] = i;
+
+    Mesh mesh;
+    mesh.source = path_;
+    mesh.element_type = kept_type_ == 4 ? ElementType::Tetrahedron : ElementType::Triangle;
+    bool flat = kept_type_ == 2 && options_.planar_if_flat;
+    for (int i : order_) flat = flat && contents_.nodes[i].x[2] == 0.0;
+    mesh.dimension = flat ? 2 : 3;
+    const int d = mesh.dimension;
+    Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+    const Index t = options_.translate.size();
+    if (t == 3 || (t == 2 && d == 2)) {
+      shift.head(t) = options_.translate;
+    } else if (t != 0) {
+      throw MeshError(path_ + ": translate has " + std::to_string(t) + " components, the mesh is " +
+                      std::to_string(d) + "D");
+    }
+    if (d == 2 && shift.z() != 0.0)
+      throw MeshError(path_ + ": the mesh is planar (all z = 0); translate z must be 0");
+    mesh.rest.resize(d * static_cast<Index>(order_.size()));
+    for (int i = 0; i < static_cast<int>(order_.size()); ++i)
+      for (int k = 0; k < d; ++k)
+        mesh.rest[d * i + k] = contents_.nodes[order_[i]].x[k] * options_.scale + shift[k];
+    const int per_element = mesh.nodesPerElement();
+    mesh.elements.resize(static_cast<Index>(kept_.size()), per_element);
+    for (int e = 0; e < static_cast<int>(kept_.size()); ++e)
+      for (int a = 0; a < per_element; ++a)
+        mesh.elements(e, a) = new_index[position_of_.at(kept_[e]->nodes[a])];
+    return mesh;
+  }
+
+  /// Degenerate elements fail; inverted ones fail or, with `reorient`, get two nodes swapped.
+  void checkShapes(Mesh& mesh) {
+    const double diagonal = detail::boundingBoxDiagonal(mesh);
+    for (int e = 0; e < mesh.elementCount(); ++e) {
+      bool inverted = false;
+      const std::string problem = detail::elementProblem(mesh, e, diagonal, &inverted);
+      if (problem.empty()) continue;
+      if (inverted && options_.reorient) {
+        std::swap(mesh.elements(e, 1), mesh.elements(e, 2));
+        ++reoriented_;
+        continue;
+      }
+      std::ostringstream ids;
+      for (int a = 0; a < mesh.nodesPerElement(); ++a) ids << " " << kept_[e]->nodes[a];
+      failAt(kept_[e]->line, elementName(*kept_[e]) + ", node ids" + ids.str() + "): " + problem +
+                                 (inverted ? "; set reorient: true to swap two of its nodes" : ""));
+    }
+  }
+
+  std::string describe(const Mesh& mesh) const {
+    std::ostringstream out;
+    out << path_ << ": Gmsh " << contents_.version << ", " << mesh.nodeCount() << " nodes, "
+        << mesh.elementCount() << " " << (kept_type_ == 4 ? "tetrahedra" : "triangles")
+        << (kept_type_ == 2 ? (mesh.dimension == 2 ? " (planar)" : " (surface in 3D)") : "");
+    std::string skipped;
+    if (skipped_triangles_ > 0) skipped = detail::mshTypeDescription(2, skipped_triangles_);
+    for (const auto& [type, s] : contents_.skipped)
+      skipped += (skipped.empty() ? "" : ", ") + detail::mshTypeDescription(type, s.count);
+    if (!skipped.empty()) out << "; skipped " << skipped;
+    const std::size_t dropped = contents_.nodes.size() - order_.size();
+    if (dropped > 0) out << "; dropped " << dropped << " nodes not used by any element";
+    if (reoriented_ > 0) out << "; reoriented " << reoriented_ << " inverted elements";
+    return out.str();
+  }
+
+  const std::string& path_;
+  const MshContents& contents_;
+  const GmshOptions& options_;
+  std::unordered_map<std::int64_t, int> position_of_;  ///< node id -> index in contents_.nodes
+  int kept_type_ = 0;                                  ///< Gmsh type 2 or 4
+  std::vector<char> used_;                             ///< per contents_.nodes entry
+  std::vector<const detail::MshElement*> kept_;
+  std::vector<int> order_;  ///< used nodes in id order (indices into contents_.nodes)
+  std::int64_t skipped_triangles_ = 0;
+  int reoriented_ = 0;
+};
+
 }  // namespace
 
 Mesh readGmsh(const std::string& path, const GmshOptions& options, std::string* notes) {
@@ -125,157 +313,7 @@ Mesh readGmsh(const std::string& path, const GmshOptions& options, std::string* 
   const std::string data = readWholeFile(path);
   MshText text(path, data);
   const MshContents contents = parseSections(text);
-  const auto failAt = [&](int line, const std::string& message) -> void {
-    throw MeshError(path + ":" + std::to_string(line) + ": " + message);
-  };
-
-  // Nodes: finite coordinates, unique ids.
-  std::unordered_map<std::int64_t, int> position_of;
-  position_of.reserve(contents.nodes.size());
-  for (int i = 0; i < static_cast<int>(contents.nodes.size()); ++i) {
-    const detail::MshNode& node = contents.nodes[i];
-    for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(node.x[k]))
-        failAt(node.line, "node " + std::to_string(node.id) + ": coordinate " + "xyz"[k] +
-                              " is NaN or infinite");
-    const auto [it, inserted] = position_of.emplace(node.id, i);
-    if (!inserted)
-      failAt(node.line, "node id " + std::to_string(node.id) + " defined twice (first at line " +
-                            std::to_string(contents.nodes[it->second].line) + ")");
-  }
-
-  // Which elements to keep: the highest dimension present, which must be all tets or all
-  // triangles.
-  int top_dimension = -1;
-  bool has[5] = {false, false, false, false, false};
-  for (const auto& e : contents.elements) has[e.type] = true;
-  if (has[2]) top_dimension = 2;
-  if (has[4]) top_dimension = 3;
-  for (const auto& [type, skipped] : contents.skipped)
-    if (const auto* known = detail::mshElementType(type))
-      top_dimension = std::max(top_dimension, known->dimension);
-  if (top_dimension < 2) {
-    std::string found;
-    for (const auto& [type, skipped] : contents.skipped)
-      found += (found.empty() ? "" : ", ") + detail::mshTypeDescription(type, skipped.count);
-    throw MeshError(path + ": no elements: the file has no triangles or tetrahedra" +
-                    (found.empty() ? std::string() : " (found " + found + ")"));
-  }
-  for (const auto& [type, skipped] : contents.skipped) {
-    const auto* known = detail::mshElementType(type);
-    if (known && known->dimension == top_dimension)
-      failAt(skipped.first_line,
-             detail::mshTypeDescription(type, skipped.count) + ": only " +
-                 (top_dimension == 3 ? "4-node tetrahedra (type 4)" : "3-node triangles (type 2)") +
-                 " are supported at the mesh's top dimension; dropping these would leave holes");
-  }
-  const int kept_type = top_dimension == 3 ? 4 : 2;
-  const char* kept_name = top_dimension == 3 ? "tetrahedron" : "triangle";
-
-  // Node references of kept elements.
-  std::vector<char> used(contents.nodes.size(), 0);
-  std::vector<const detail::MshElement*> kept;
-  for (const auto& e : contents.elements) {
-    if (e.type != kept_type) continue;
-    const int k = e.type == 4 ? 4 : 3;
-    const std::string name = "element " + std::to_string(e.id) + " (" + kept_name + ")";
-    for (int a = 0; a < k; ++a) {
-      if (!position_of.count(e.nodes[a]))
-        failAt(e.line, name + ": node id " + std::to_string(e.nodes[a]) + " is not defined");
-      for (int b = 0; b < a; ++b)
-        if (e.nodes[b] == e.nodes[a])
-          failAt(e.line, name + ": node id " + std::to_string(e.nodes[a]) + " appears twice");
-    }
-    for (int a = 0; a < k; ++a) used[position_of.at(e.nodes[a])] = 1;
-    kept.push_back(&e);
-  }
-  std::int64_t skipped_triangles = 0;
-  if (kept_type == 4)
-    for (const auto& e : contents.elements) {
-      if (e.type != 2) continue;
-      ++skipped_triangles;
-      for (int a = 0; a < 3; ++a) {
-        const auto it = position_of.find(e.nodes[a]);
-        if (it == position_of.end() || !used[it->second])
-          failAt(e.line, "element " + std::to_string(e.id) + " (triangle): node id " +
-                             std::to_string(e.nodes[a]) +
-                             " is not a node of any tetrahedron; a file mixing tetrahedra with "
-                             "separate triangles is an unusable mix of dimensions");
-      }
-    }
-
-  // Renumber the used nodes in id order.
-  std::vector<int> order;
-  for (int i = 0; i < static_cast<int>(used.size()); ++i)
-    if (used[i]) order.push_back(i);
-  std::sort(order.begin(), order.end(),
-            [&](int a, int b) { return contents.nodes[a].id < contents.nodes[b].id; });
-  std::vector<int> new_index(contents.nodes.size(), -1);
-  for (int i = 0; i < static_cast<int>(order.size()); ++i) new_index[order[i]] = i;
-
-  Mesh mesh;
-  mesh.source = path;
-  mesh.element_type = kept_type == 4 ? ElementType::Tetrahedron : ElementType::Triangle;
-  bool flat = kept_type == 2 && options.planar_if_flat;
-  for (int i : order) flat = flat && contents.nodes[i].x[2] == 0.0;
-  mesh.dimension = flat ? 2 : 3;
-  const int d = mesh.dimension;
-  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
-  const Index t = options.translate.size();
-  if (t == 3 || (t == 2 && d == 2)) {
-    shift.head(t) = options.translate;
-  } else if (t != 0) {
-    throw MeshError(path + ": translate has " + std::to_string(t) + " components, the mesh is " +
-                    std::to_string(d) + "D");
-  }
-  if (d == 2 && shift.z() != 0.0)
-    throw MeshError(path + ": the mesh is planar (all z = 0); translate z must be 0");
-  mesh.rest.resize(d * static_cast<Index>(order.size()));
-  for (int i = 0; i < static_cast<int>(order.size()); ++i)
-    for (int k = 0; k < d; ++k)
-      mesh.rest[d * i + k] = contents.nodes[order[i]].x[k] * options.scale + shift[k];
-  const int per_element = mesh.nodesPerElement();
-  mesh.elements.resize(static_cast<Index>(kept.size()), per_element);
-  for (int e = 0; e < static_cast<int>(kept.size()); ++e)
-    for (int a = 0; a < per_element; ++a)
-      mesh.elements(e, a) = new_index[position_of.at(kept[e]->nodes[a])];
-
-  // Element shapes.
-  const double diagonal = detail::boundingBoxDiagonal(mesh);
-  int reoriented = 0;
-  for (int e = 0; e < mesh.elementCount(); ++e) {
-    bool inverted = false;
-    const std::string problem = detail::elementProblem(mesh, e, diagonal, &inverted);
-    if (problem.empty()) continue;
-    if (inverted && options.reorient) {
-      std::swap(mesh.elements(e, 1), mesh.elements(e, 2));
-      ++reoriented;
-      continue;
-    }
-    std::ostringstream ids;
-    for (int a = 0; a < per_element; ++a) ids << " " << kept[e]->nodes[a];
-    failAt(kept[e]->line, "element " + std::to_string(kept[e]->id) + " (" + kept_name +
-                              ", node ids" + ids.str() + "): " + problem +
-                              (inverted ? "; set reorient: true to swap two of its nodes" : ""));
-  }
-  validateMesh(mesh, path);
-
-  if (notes) {
-    std::ostringstream out;
-    out << path << ": Gmsh " << contents.version << ", " << mesh.nodeCount() << " nodes, "
-        << mesh.elementCount() << " " << (kept_type == 4 ? "tetrahedra" : "triangles")
-        << (kept_type == 2 ? (d == 2 ? " (planar)" : " (surface in 3D)") : "");
-    std::string skipped;
-    if (skipped_triangles > 0) skipped = detail::mshTypeDescription(2, skipped_triangles);
-    for (const auto& [type, s] : contents.skipped)
-      skipped += (skipped.empty() ? "" : ", ") + detail::mshTypeDescription(type, s.count);
-    if (!skipped.empty()) out << "; skipped " << skipped;
-    const std::size_t dropped = contents.nodes.size() - order.size();
-    if (dropped > 0) out << "; dropped " << dropped << " nodes not used by any element";
-    if (reoriented > 0) out << "; reoriented " << reoriented << " inverted elements";
-    *notes = out.str();
-  }
-  return mesh;
+  return Assembler(path, contents, options).run(notes);
 }
 
 }  // namespace softafford
