@@ -27,8 +27,8 @@ if grep -q "$source_dir/sdk/include" "$work/example/CMakeCache.txt" \
   exit 1
 fi
 
-"$prefix/bin/softafford" plugins --plugin-path "$work/example" | grep -q "polygon_area"
-"$prefix/bin/softafford" plugins pd | grep -q "youngs_modulus"
+"$prefix/bin/softafford" plugins --plugin-path "$work/example" | grep "polygon_area" >/dev/null
+"$prefix/bin/softafford" plugins pd | grep "youngs_modulus" >/dev/null
 set +e
 "$prefix/bin/softafford" run "$source_dir/examples/custom_feature/polygon_area.yaml" \
   --plugin-path "$work/example" --out "$work/run"
