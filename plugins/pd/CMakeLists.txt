@@ -1,0 +1,18 @@
+# Differentiable Projective Dynamics model (issue 3).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+add_library(softafford_pd_impl STATIC
+  src/cholmod_factor.cpp
+  src/constraint_group.cpp
+  src/krylov.cpp
+  src/mesh_constraints.cpp
+  src/pd_model.cpp
+  src/pd_sensitivity.cpp
+  src/pd_settings.cpp
+  src/pd_strain.cpp
+  src/pd_system.cpp
+  src/rotation_kernels.cpp)
+target_link_libraries(softafford_pd_impl PUBLIC SoftAfford::sdk SuiteSparse::CHOLMOD
+                      OpenMP::OpenMP_CXX)
+target_include_directories(softafford_pd_impl PUBLIC src)
+set_target_properties(softafford_pd_impl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+softafford_add_plugin(pd SOURCES src/plugin.cpp LIBRARIES softafford_pd_impl)

@@ -1,0 +1,59 @@
+// A sparse Cholesky factorisation (CHOLMOD) of a symmetric positive definite matrix, factored
+// once and solved many times, possibly from several threads at once (each with its own
+// Workspace: CHOLMOD is thread-safe with one cholmod_common per thread; the factor is only
+// read while solving).
+#pragma once
+
+#include <cholmod.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
+#include <string>
+
+namespace softafford::pd {
+
+class CholmodFactor {
+ public:
+  /// Per-thread solve buffers.
+  class Workspace {
+   public:
+    Workspace();
+    ~Workspace();
+    Workspace(const Workspace&) = delete;
+    Workspace& operator=(const Workspace&) = delete;
+
+   private:
+    friend class CholmodFactor;
+    cholmod_common common_;
+    cholmod_dense* X_ = nullptr;
+    cholmod_dense* Y_ = nullptr;
+    cholmod_dense* E_ = nullptr;
+  };
+
+  CholmodFactor();
+  ~CholmodFactor();
+  CholmodFactor(const CholmodFactor&) = delete;
+  CholmodFactor& operator=(const CholmodFactor&) = delete;
+
+  /// Analyses and factorises A (symmetric; only the lower triangle is read). Returns false
+  /// (and sets error()) if A is not positive definite or CHOLMOD fails.
+  bool factorize(const Eigen::SparseMatrix<double>& A);
+  bool valid() const { return factor_ != nullptr; }
+  int rows() const { return rows_; }
+  const std::string& error() const { return error_; }
+
+  /// X = A^{-1} B for a dense B (rows() x m). `workspace` may be null (a shared one is used:
+  /// then not thread-safe).
+  void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, Workspace* workspace = nullptr) const;
+
+ private:
+  void release();
+  mutable cholmod_common common_;
+  cholmod_factor* factor_ = nullptr;
+  mutable std::unique_ptr<Workspace> shared_workspace_;
+  int rows_ = 0;
+  std::string error_;
+};
+
+}  // namespace softafford::pd

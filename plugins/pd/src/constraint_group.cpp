@@ -1,0 +1,385 @@
+#include "constraint_group.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+#include "rotation_kernels.hpp"
+
+namespace softafford::pd {
+
+bool ConstraintGroup::isQuadratic() const {
+  if (kind != ProjectionKind::Bending) return false;
+  return std::all_of(rest_norm.begin(), rest_norm.end(), [](double n0) { return n0 == 0.0; });
+}
+
+namespace {
+
+// ---- volume projection in singular-value space -------------------------------------------
+
+// The closest sigma' to s (all s > 0) with prod sigma' = c: sigma'_i = (s_i + r_i)/2 with
+// r_i = sqrt(s_i^2 + 4 kappa), kappa solving sum log sigma'_i = log c (increasing, concave).
+template <int K>
+double solveKappa(const Eigen::Matrix<double, K, 1>& s, double c) {
+  const double lower = -0.25 * s.cwiseAbs2().minCoeff();
+  double kappa = 0.0;
+  const double log_c = std::log(c);
+  for (int it = 0; it < 100; ++it) {
+    double f = -log_c, df = 0.0;
+    for (int k = 0; k < K; ++k) {
+      const double r = std::sqrt(std::max(s(k) * s(k) + 4.0 * kappa, 0.0));
+      const double phi = 0.5 * (s(k) + r);
+      f += std::log(phi);
+      df += 1.0 / (r * phi);
+    }
+    if (!std::isfinite(f) || !std::isfinite(df) || df <= 0.0) break;
+    double next = kappa - f / df;
+    if (next <= lower) next = 0.5 * (kappa + lower);
+    const double change = std::abs(next - kappa);
+    kappa = next;
+    if (change <= 1e-17 * (1.0 + std::abs(kappa)) || std::abs(f) < 1e-16) break;
+  }
+  return kappa;
+}
+
+template <int K>
+struct VolumeSpectrum {
+  Eigen::Matrix<double, K, 1> s, h, r;
+  Eigen::Matrix<double, K, K> Jh;
+  bool active = false;
+};
+
+template <int K>
+VolumeSpectrum<K> volumeSpectrum(const Eigen::Matrix<double, K, 1>& s_signed, double lo,
+                                 double hi) {
+  VolumeSpectrum<K> out;
+  out.s = s_signed;
+  const double p = s_signed.prod();
+  if (lo < hi && p >= lo && p <= hi) return out;
+  out.active = true;
+  const double c = std::clamp(p, lo, hi);
+  // Inverted or degenerate elements (p <= 0) are restored towards the positive sheet:
+  // the magnitudes are projected (not the exact closest point; see docs/models/pd.md).
+  Eigen::Matrix<double, K, 1> s = s_signed.cwiseAbs().cwiseMax(1e-9);
+  out.s = s;
+  const double kappa = solveKappa<K>(s, c);
+  for (int k = 0; k < K; ++k) {
+    out.r(k) = std::sqrt(std::max(s(k) * s(k) + 4.0 * kappa, 1e-300));
+    out.h(k) = 0.5 * (s(k) + out.r(k));
+  }
+  // Jh = d h / d s including the dependence of kappa on s.
+  Eigen::Matrix<double, K, 1> dphi_ds, dphi_dk;
+  double denom = 0.0;
+  for (int k = 0; k < K; ++k) {
+    dphi_ds(k) = 0.5 * (1.0 + s(k) / out.r(k));
+    dphi_dk(k) = 1.0 / out.r(k);
+    denom += dphi_dk(k) / out.h(k);
+  }
+  for (int i = 0; i < K; ++i)
+    for (int j = 0; j < K; ++j) {
+      const double dkappa_dsj = -(dphi_ds(j) / out.h(j)) / denom;
+      out.Jh(i, j) = (i == j ? dphi_ds(i) : 0.0) + dphi_dk(i) * dkappa_dsj;
+    }
+  return out;
+}
+
+// ---- the spectral derivative dP/dF of P(F) = U diag(h) V^T --------------------------------
+
+// csym(i,j) = (h_i - h_j)/(s_i - s_j) (written without cancellation for the volume map),
+// canti(i,j) = (h_i + h_j)/(s_i + s_j); thin (3x2) F adds the normal part h_j/s_j.
+template <int D, int K>
+Eigen::Matrix<double, D * K, D * K> spectralDerivative(const Eigen::Matrix<double, D, K>& U,
+                                                       const Eigen::Matrix<double, K, K>& V,
+                                                       const VolumeSpectrum<K>& sp,
+                                                       const Eigen::Vector3d& normal) {
+  Eigen::Matrix<double, D * K, D * K> dP;
+  Eigen::Matrix<double, K, K> csym, canti;
+  for (int i = 0; i < K; ++i)
+    for (int j = 0; j < K; ++j) {
+      if (i == j) continue;
+      csym(i, j) = 0.5 * (1.0 + (sp.s(i) + sp.s(j)) / (sp.r(i) + sp.r(j)));
+      const double ssum = sp.s(i) + sp.s(j);
+      canti(i, j) = (sp.h(i) + sp.h(j)) / (std::abs(ssum) > 1e-12 ? ssum : 1e-12);
+    }
+  for (int m = 0; m < D; ++m)
+    for (int n = 0; n < K; ++n) {
+      Eigen::Matrix<double, K, K> M = U.row(m).transpose() * V.row(n);
+      Eigen::Matrix<double, K, K> X = Eigen::Matrix<double, K, K>::Zero();
+      const Eigen::Matrix<double, K, 1> diag = M.diagonal();
+      X.diagonal() = sp.Jh * diag;
+      for (int i = 0; i < K; ++i)
+        for (int j = i + 1; j < K; ++j) {
+          const double sum = (M(i, j) + M(j, i)) * csym(i, j);
+          const double diff = (M(i, j) - M(j, i)) * canti(i, j);
+          X(i, j) = 0.5 * (sum + diff);
+          X(j, i) = 0.5 * (sum - diff);
+        }
+      Eigen::Matrix<double, D, K> out = U * X * V.transpose();
+      if constexpr (D == 3 && K == 2) {
+        Eigen::Matrix<double, 1, K> mn = normal(m) * V.row(n);
+        for (int j = 0; j < K; ++j) mn(j) *= sp.h(j) / sp.s(j);
+        out += normal * (mn * V.transpose());
+      }
+      for (int r = 0; r < D; ++r)
+        for (int c = 0; c < K; ++c) dP(r * K + c, m * K + n) = out(r, c);
+    }
+  return dP;
+}
+
+// ---- per-shape kernels --------------------------------------------------------------------
+
+template <int D, int K>
+struct Kernel {
+  using MatF = Eigen::Matrix<double, D, K>;
+  using MatDP = Eigen::Matrix<double, D * K, D * K>;
+
+  static double product(const MatF& F) {
+    if constexpr (D == K) {
+      return F.determinant();
+    } else {
+      return std::sqrt(std::max((F.transpose() * F).determinant(), 0.0));
+    }
+  }
+
+  // Rotation (ARAP) projection and its derivative.
+  static MatF rotation(const MatF& F, Eigen::Quaterniond* warm, MatDP* dP) {
+    if constexpr (D == 2 && K == 2) {
+      double trace = 0.0;
+      const Mat2 R = polarRotation2(F, &trace);
+      if (dP) {
+        Eigen::Matrix<double, 1, 4> B;
+        for (int m = 0; m < 2; ++m) {
+          B(m * 2 + 0) = R(m, 1);
+          B(m * 2 + 1) = -R(m, 0);
+        }
+        *dP = B.transpose() * B / std::max(trace, 1e-12);
+      }
+      return R;
+    } else if constexpr (D == 3 && K == 3) {
+      Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
+      Eigen::Quaterniond& q = warm ? *warm : local;
+      const Mat3 R = polarRotation3(F, q);
+      if (dP) {
+        const Mat3 X = R.transpose() * F;
+        const Mat3 S = 0.5 * (X + X.transpose());
+        const Mat3 Hm = S.trace() * Mat3::Identity() - S;
+        Mat3 Minv = Hm.inverse();
+        if (!Minv.allFinite()) Minv.setZero();
+        Eigen::Matrix<double, 3, 9> B;
+        for (int m = 0; m < 3; ++m)
+          for (int n = 0; n < 3; ++n)
+            B.col(m * 3 + n) = Eigen::Vector3d::Unit(n).cross(R.row(m).transpose());
+        *dP = B.transpose() * Minv * B;
+      }
+      return R;
+    } else {
+      static_assert(D == 3 && K == 2);
+      Mat32 R;
+      Eigen::Vector3d normal;
+      polarRotation32(F, R, normal);
+      if (dP) {
+        const Mat2 X = R.transpose() * F;
+        const Mat2 S = 0.5 * (X + X.transpose());
+        const double trace = std::max(S.trace(), 1e-12);
+        Eigen::Matrix<double, 1, 6> B;
+        for (int m = 0; m < 3; ++m) {
+          B(m * 2 + 0) = R(m, 1);
+          B(m * 2 + 1) = -R(m, 0);
+        }
+        *dP = B.transpose() * B / trace;
+        Mat2 Sinv = S.inverse();
+        if (!Sinv.allFinite()) Sinv.setZero();
+        for (int m = 0; m < 3; ++m)
+          for (int n = 0; n < 2; ++n)
+            for (int m2 = 0; m2 < 3; ++m2)
+              for (int n2 = 0; n2 < 2; ++n2)
+                (*dP)(m * 2 + n, m2 * 2 + n2) += normal(m) * normal(m2) * Sinv(n, n2);
+      }
+      return R;
+    }
+  }
+
+  static MatF volume(const MatF& F, double lo, double hi, Eigen::Quaterniond* warm, MatDP* dP) {
+    const double p = product(F);
+    // Inside a band the projection is the identity; an equality (lo == hi) always uses the
+    // manifold projection, whose derivative on the manifold is the tangent projector.
+    if (lo < hi && p >= lo && p <= hi) {
+      if (dP) dP->setIdentity();
+      return F;
+    }
+    Eigen::Matrix<double, D, K> U;
+    Eigen::Matrix<double, K, K> V;
+    Eigen::Matrix<double, K, 1> s;
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    if constexpr (D == 2 && K == 2) {
+      const Svd2 svd = signedSvd2(F);
+      U = svd.U, V = svd.V, s = svd.s;
+    } else if constexpr (D == 3 && K == 3) {
+      Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
+      Eigen::Quaterniond& q = warm ? *warm : local;
+      const Mat3 R = polarRotation3(F, q);
+      const Svd3 svd = signedSvd3(F, R);
+      U = svd.U, V = svd.V, s = svd.s;
+    } else {
+      const Svd32 svd = svd32(F);
+      U = svd.U, V = svd.V, s = svd.s, normal = svd.normal;
+    }
+    const VolumeSpectrum<K> sp = volumeSpectrum<K>(s, lo, hi);
+    if (dP) *dP = spectralDerivative<D, K>(U, V, sp, normal);
+    return U * sp.h.asDiagonal() * V.transpose();
+  }
+
+  static MatF project(const ConstraintGroup& g, int i, const MatF& F, Eigen::Quaterniond* warm,
+                      MatDP* dP) {
+    if constexpr (K != 1) {
+      switch (g.kind) {
+        case ProjectionKind::Rotation:
+          return rotation(F, warm, dP);
+        case ProjectionKind::Volume:
+          return volume(F, g.range_min, g.range_max, warm, dP);
+        case ProjectionKind::Bending:
+          break;
+      }
+    }
+    MatF P = MatF::Zero();
+    if (dP) dP->setZero();
+    if constexpr (K == 1) {
+      const double n0 = g.rest_norm[i];
+      const double len = F.norm();
+      if (n0 > 0.0 && len > 1e-12 * n0) {
+        const Eigen::Matrix<double, D, 1> e = F / len;
+        P = n0 * e;
+        if (dP) *dP = (n0 / len) * (MatDP::Identity() - e * e.transpose());
+      }
+    }
+    return P;
+  }
+};
+
+template <int D, int K, int NN>
+double projectAll(ConstraintGroup& g, const Eigen::MatrixXd& X, Eigen::MatrixXd* Pstack,
+                  int row_offset, int threads) {
+  using Ker = Kernel<D, K>;
+  const int count = g.count();
+  const bool use_warm = D == 3 && K == 3 && g.kind != ProjectionKind::Bending;
+  if (use_warm && static_cast<int>(g.warm.size()) != count)
+    g.warm.assign(count, Eigen::Quaterniond::Identity());
+  double energy = 0.0;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : energy) \
+    if (threads > 1)
+  for (int i = 0; i < count; ++i) {
+    const int* nodes = g.nodesOf(i);
+    const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
+    Eigen::Matrix<double, NN, D> Xe;
+    for (int a = 0; a < NN; ++a) Xe.row(a) = X.row(nodes[a]);
+    const typename Ker::MatF F = Xe.transpose() * G;
+    const typename Ker::MatF P = Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, nullptr);
+    energy += 0.5 * g.weight[i] * (F - P).squaredNorm();
+    if (Pstack) Pstack->block(row_offset + i * K, 0, K, D) = P.transpose();
+  }
+  return energy;
+}
+
+template <int D, int K, int NN>
+void hessianAll(ConstraintGroup& g, const Eigen::MatrixXd& X, std::vector<double>& out,
+                int threads) {
+  using Ker = Kernel<D, K>;
+  constexpr int ND = NN * D;
+  const int count = g.count();
+  out.resize(static_cast<size_t>(count) * ND * ND);
+  const bool use_warm = D == 3 && K == 3 && g.kind != ProjectionKind::Bending;
+  if (use_warm && static_cast<int>(g.warm.size()) != count)
+    g.warm.assign(count, Eigen::Quaterniond::Identity());
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+  for (int i = 0; i < count; ++i) {
+    const int* nodes = g.nodesOf(i);
+    const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
+    Eigen::Matrix<double, NN, D> Xe;
+    for (int a = 0; a < NN; ++a) Xe.row(a) = X.row(nodes[a]);
+    const typename Ker::MatF F = Xe.transpose() * G;
+    typename Ker::MatDP dP;
+    Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, &dP);
+    // T[(r,c),(b,j)] = sum_c' dP[(r,c),(j,c')] G(b,c'); Hvar[(a,r),(b,j)] = w sum_c G(a,c) T.
+    Eigen::Matrix<double, D * K, ND> T;
+    for (int b = 0; b < NN; ++b)
+      for (int j = 0; j < D; ++j) T.col(b * D + j) = dP.middleCols(j * K, K) * G.row(b).transpose();
+    Eigen::Map<Eigen::Matrix<double, ND, ND, Eigen::RowMajor>> H(out.data() +
+                                                                 static_cast<size_t>(i) * ND * ND);
+    const double w = g.weight[i];
+    for (int a = 0; a < NN; ++a)
+      for (int r = 0; r < D; ++r) {
+        Eigen::Matrix<double, 1, ND> row = G.row(a) * T.middleRows(r * K, K);
+        H.row(a * D + r) = w * row;
+      }
+  }
+}
+
+template <class Fn>
+auto dispatch(const ConstraintGroup& g, Fn&& fn) {
+  if (g.dim == 2 && g.cols == 2 && g.nodes_per == 3) return fn(std::integral_constant<int, 0>{});
+  if (g.dim == 3 && g.cols == 3 && g.nodes_per == 4) return fn(std::integral_constant<int, 1>{});
+  if (g.dim == 3 && g.cols == 2 && g.nodes_per == 3) return fn(std::integral_constant<int, 2>{});
+  return fn(std::integral_constant<int, 3>{});  // 3 x 1 bending hinge on 4 nodes
+}
+
+}  // namespace
+
+double projectGroup(ConstraintGroup& group, const Eigen::MatrixXd& X, Eigen::MatrixXd* Pstack,
+                    int row_offset, int threads) {
+  return dispatch(group, [&](auto tag) {
+    constexpr int t = decltype(tag)::value;
+    if constexpr (t == 0) return projectAll<2, 2, 3>(group, X, Pstack, row_offset, threads);
+    if constexpr (t == 1) return projectAll<3, 3, 4>(group, X, Pstack, row_offset, threads);
+    if constexpr (t == 2) return projectAll<3, 2, 3>(group, X, Pstack, row_offset, threads);
+    if constexpr (t == 3) return projectAll<3, 1, 4>(group, X, Pstack, row_offset, threads);
+  });
+}
+
+void hessianCorrections(ConstraintGroup& group, const Eigen::MatrixXd& X, std::vector<double>& out,
+                        int threads) {
+  dispatch(group, [&](auto tag) {
+    constexpr int t = decltype(tag)::value;
+    if constexpr (t == 0) hessianAll<2, 2, 3>(group, X, out, threads);
+    if constexpr (t == 1) hessianAll<3, 3, 4>(group, X, out, threads);
+    if constexpr (t == 2) hessianAll<3, 2, 3>(group, X, out, threads);
+    if constexpr (t == 3) hessianAll<3, 1, 4>(group, X, out, threads);
+    return 0;
+  });
+}
+
+namespace {
+template <int D, int K>
+Eigen::MatrixXd oneProjection(const ConstraintGroup& g, int i, const Eigen::MatrixXd& F,
+                              Eigen::Quaterniond* warm, bool derivative) {
+  typename Kernel<D, K>::MatF Ff = F;
+  typename Kernel<D, K>::MatDP dP;
+  const typename Kernel<D, K>::MatF P =
+      Kernel<D, K>::project(g, i, Ff, warm, derivative ? &dP : nullptr);
+  if (derivative) return dP;
+  return P;
+}
+}  // namespace
+
+Eigen::MatrixXd projectionDerivative(const ConstraintGroup& group, int i, const Eigen::MatrixXd& F,
+                                     Eigen::Quaterniond* warm) {
+  return dispatch(group, [&](auto tag) -> Eigen::MatrixXd {
+    constexpr int t = decltype(tag)::value;
+    if constexpr (t == 0) return oneProjection<2, 2>(group, i, F, warm, true);
+    if constexpr (t == 1) return oneProjection<3, 3>(group, i, F, warm, true);
+    if constexpr (t == 2) return oneProjection<3, 2>(group, i, F, warm, true);
+    if constexpr (t == 3) return oneProjection<3, 1>(group, i, F, warm, true);
+  });
+}
+
+Eigen::MatrixXd projectOne(const ConstraintGroup& group, int i, const Eigen::MatrixXd& F,
+                           Eigen::Quaterniond* warm) {
+  return dispatch(group, [&](auto tag) -> Eigen::MatrixXd {
+    constexpr int t = decltype(tag)::value;
+    if constexpr (t == 0) return oneProjection<2, 2>(group, i, F, warm, false);
+    if constexpr (t == 1) return oneProjection<3, 3>(group, i, F, warm, false);
+    if constexpr (t == 2) return oneProjection<3, 2>(group, i, F, warm, false);
+    if constexpr (t == 3) return oneProjection<3, 1>(group, i, F, warm, false);
+  });
+}
+
+}  // namespace softafford::pd

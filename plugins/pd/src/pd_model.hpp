@@ -1,0 +1,86 @@
+// The differentiable Projective Dynamics tissue model (paper Sec. III-B; plugin `pd`).
+//
+// step(): one implicit-Euler step, g(q) = 1/(2 dt^2) ||M^{1/2}(q - y)||^2 + sum_i E_i(q),
+// y = q + dt v + dt^2 g, minimised by PD local/global iterations (or Newton) with the fixed and
+// contact nodes eliminated (prescribed exactly). solveStatic(): the same without inertia.
+// jacobian()/vectorJacobianProduct(): implicit differentiation of grad g = 0 at the current
+// state with the exact Hessian H = A - dA (A: the constant PD matrix, dA: the projections'
+// derivative), solved by CG/MINRES preconditioned with A's CHOLMOD factor or by the paper's
+// fixed-point scheme (eq. 17). See docs/models/pd.md.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mesh_constraints.hpp"
+#include "pd_settings.hpp"
+#include "pd_system.hpp"
+#include "softafford/deformation_model.hpp"
+#include "softafford/plugin_context.hpp"
+
+namespace softafford::pd {
+
+class PdModel : public DeformationModel {
+ public:
+  /// From validated plugin parameters (see pdSchema()). Throws ConfigError.
+  PdModel(const Value& params, const PluginContext& context);
+  /// From a mesh and parsed settings (tests, benchmarks). Throws MeshError / RuntimeFault.
+  PdModel(Mesh mesh, NodeList fixed, PdSettings settings, std::string name = "pd");
+
+  const Mesh& mesh() const override { return mesh_; }
+  double timeStep() const override { return settings_.dt; }
+  const NodeList& fixedNodes() const override { return fixed_; }
+  void setContacts(const NodeList& nodes) override;
+  const NodeList& contactNodes() const override { return contacts_; }
+  void reset() override;
+  const Vector& positions() const override { return q_; }
+  const Vector& velocities() const override { return v_; }
+  void setState(const Vector& q, const Vector& v) override;
+  SolveReport step(const Vector& action) override;
+  SolveReport solveStatic(const Vector& action) override;
+  SolveReport jacobian(JacobianMode mode, Matrix& J) override;
+  SolveReport vectorJacobianProduct(JacobianMode mode, const Vector& dL_dq, Vector& dL_da) override;
+  void strain(StrainMeasure measure, Vector& per_element,
+              SparseMatrix* gradient = nullptr) const override;
+  double totalStrainEnergy() const override;
+
+  // Beyond the SDK interface (tests, benchmarks, diagnostics).
+  /// Objective g after each iteration of the last step()/solveStatic() (entry 0: the start).
+  const std::vector<double>& lastObjectiveTrace() const { return trace_; }
+  /// PD elastic energy sum_i w_i/2 ||F_i - P(F_i)||^2 at the current state (J).
+  double elasticEnergy();
+  /// Elastic forces -dE/dq at the current state on every node (d*n, N).
+  Vector elasticForces();
+  const PdSettings& settings() const { return settings_; }
+  PdSettings& mutableSettings() { return settings_; }
+  PdSystem& system() { return *system_; }
+
+ private:
+  void initialise();
+  Eigen::MatrixXd stateMatrix(const Vector& q) const;
+  Vector stateVector(const Eigen::MatrixXd& X) const;
+  void checkAction(const Vector& action, const char* what) const;
+  void prescribe(Eigen::MatrixXd& X, const Eigen::MatrixXd& current, const Vector& action) const;
+  SolveReport solveForward(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::MatrixXd& X,
+                           const IterationSettings& it);
+  SolveReport localGlobal(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::MatrixXd& X,
+                          const IterationSettings& it);
+  SolveReport newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::MatrixXd& X,
+                     const IterationSettings& it);
+  /// Solves H X = B (columns in parallel) with the configured sensitivity solver.
+  SolveReport solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
+                               const SensitivitySettings& s);
+
+  std::string name_;
+  Mesh mesh_;
+  NodeList fixed_, contacts_;
+  PdSettings settings_;
+  MeshConstraints built_;
+  std::unique_ptr<PdSystem> system_;
+  Vector q_, v_;
+  std::vector<double> trace_;
+  std::vector<std::unique_ptr<CholmodFactor::Workspace>> workspaces_;
+};
+
+}  // namespace softafford::pd

@@ -1,0 +1,124 @@
+// Jacobian dq/da and vector-Jacobian products of the PD model (paper eqs. 12-17).
+//
+// With the prescribed (fixed, contact) dofs eliminated, grad_f g(q_f, q_b) = 0 gives
+// dq_f/da = H_ff^{-1} B with B = -H_fc E, and dL/da = g_c + B^T beta with H_ff beta = g_f
+// (one adjoint solve). H is the exact Hessian at the current state (mass term in Step mode).
+#include <algorithm>
+#include <string>
+
+#include "krylov.hpp"
+#include "pd_model.hpp"
+#include "softafford/config_error.hpp"
+
+namespace softafford::pd {
+
+namespace {
+std::string str(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
+}
+SystemMode systemMode(JacobianMode mode) {
+  return mode == JacobianMode::Step ? SystemMode::Step : SystemMode::Static;
+}
+}  // namespace
+
+SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
+                                      const SensitivitySettings& s) {
+  SolveReport report;
+  const bool krylov = s.solver == SensitivitySolver::Krylov;
+  report.method = krylov ? "krylov" : "fixed-point";
+  const Index m = B.cols();
+  X.setZero(B.rows(), m);
+  if (m == 0 || B.rows() == 0) return report;
+  system_->factor(mode);  // surfaces a singular static problem before the parallel region
+  const int chunks = static_cast<int>(std::min<Index>(settings_.threads, m));
+  std::vector<KrylovStats> stats(m);
+  bool minres_used = false;
+#pragma omp parallel for num_threads(chunks) schedule(static, 1) if (chunks > 1)
+  for (int c = 0; c < chunks; ++c) {
+    const Index begin = m * c / chunks, end = m * (c + 1) / chunks;
+    CholmodFactor::Workspace* ws = workspaces_[c].get();
+    BlockOperator H = [&](const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
+      system_->multiplyHessian(in, out);
+    };
+    BlockOperator A_inv = [&, ws](const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
+      system_->applyPreconditioner(mode, in, out, ws);
+    };
+    const Eigen::MatrixXd Bc = B.middleCols(begin, end - begin);
+    Eigen::MatrixXd Xc = Eigen::MatrixXd::Zero(Bc.rows(), Bc.cols());
+    std::vector<KrylovStats> st =
+        krylov ? blockPcg(H, A_inv, Bc, Xc, s.tolerance, s.max_iterations)
+               : blockFixedPoint(H, A_inv, Bc, Xc, s.tolerance, s.max_iterations);
+    for (Index j = 0; j < Bc.cols(); ++j) {
+      if (krylov && st[j].negative_curvature) {
+        // H is indefinite here (e.g. strong compression): MINRES handles it.
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(Bc.rows());
+        const int used = st[j].iterations;
+        st[j] = minres(H, A_inv, Bc.col(j), x, s.tolerance, s.max_iterations);
+        st[j].iterations += used;
+        Xc.col(j) = x;
+#pragma omp atomic write
+        minres_used = true;
+      }
+      X.col(begin + j) = Xc.col(j);
+      stats[begin + j] = st[j];
+    }
+  }
+  if (minres_used) report.method = "krylov+minres";
+  report.converged = true;
+  for (Index j = 0; j < m; ++j) {
+    report.iterations = std::max(report.iterations, stats[j].iterations);
+    report.residual = std::max(report.residual, stats[j].residual);
+    if (!stats[j].converged) report.converged = false;
+  }
+  if (!report.converged) {
+    bool diverged = false;
+    for (const KrylovStats& st : stats) diverged = diverged || st.diverged;
+    report.message = "pd: " + report.method + " sensitivity solve did not reach the relative " +
+                     "residual " + str(s.tolerance) + " in " + std::to_string(s.max_iterations) +
+                     " iterations (worst residual " + str(report.residual) + ")";
+    if (diverged)
+      report.message +=
+          "; the fixed-point iteration diverges (spectral radius of A^{-1} dA "
+          ">= 1): use jacobian.solver: krylov";
+  }
+  return report;
+}
+
+SolveReport PdModel::jacobian(JacobianMode mode, Matrix& J) {
+  const int d = mesh_.dimension, l = contactCount();
+  const SystemMode sm = systemMode(mode);
+  system_->factor(sm);  // throws if a static problem is undetermined
+  const PdHessian& hessian = system_->assembleHessian(sm, stateMatrix(q_));
+  Eigen::MatrixXd Z;
+  SolveReport report = solveSensitivity(sm, hessian.B, Z, settings_.jacobian);
+  J.setZero(static_cast<Index>(d) * mesh_.nodeCount(), static_cast<Index>(d) * l);
+  const std::vector<int>& free_nodes = system_->freeNodes();
+  for (size_t f = 0; f < free_nodes.size(); ++f)
+    J.middleRows(d * free_nodes[f], d) = Z.middleRows(d * f, d);
+  for (int j = 0; j < l; ++j) J.block(d * contacts_[j], d * j, d, d).setIdentity();
+  return report;
+}
+
+SolveReport PdModel::vectorJacobianProduct(JacobianMode mode, const Vector& dL_dq, Vector& dL_da) {
+  const int d = mesh_.dimension, l = contactCount();
+  if (dL_dq.size() != q_.size())
+    throw RuntimeFault("pd: vectorJacobianProduct expects dL/dq of size " +
+                       std::to_string(q_.size()) + ", got " + std::to_string(dL_dq.size()));
+  const SystemMode sm = systemMode(mode);
+  system_->factor(sm);
+  const PdHessian& hessian = system_->assembleHessian(sm, stateMatrix(q_));
+  const std::vector<int>& free_nodes = system_->freeNodes();
+  Eigen::MatrixXd g(static_cast<Index>(d) * free_nodes.size(), 1);
+  for (size_t f = 0; f < free_nodes.size(); ++f)
+    g.block(d * f, 0, d, 1) = dL_dq.segment(d * free_nodes[f], d);
+  Eigen::MatrixXd beta;
+  SolveReport report = solveSensitivity(sm, g, beta, settings_.jacobian);
+  dL_da.resize(static_cast<Index>(d) * l);
+  for (int j = 0; j < l; ++j) dL_da.segment(d * j, d) = dL_dq.segment(d * contacts_[j], d);
+  if (beta.size() > 0) dL_da += hessian.B.transpose() * beta.col(0);
+  return report;
+}
+
+}  // namespace softafford::pd

@@ -1,0 +1,65 @@
+// Parameters of the `pd` model plugin: the schema (with units and docs) and the parsed form.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "softafford/parameter_schema.hpp"
+#include "softafford/plugin_context.hpp"
+#include "softafford/types.hpp"
+#include "softafford/value.hpp"
+
+namespace softafford::pd {
+
+enum class ForwardSolver { LocalGlobal, Newton };
+enum class SensitivitySolver { Krylov, FixedPoint };
+
+struct MaterialSettings {
+  double youngs_modulus = 1e4;  ///< Pa
+  double poisson_ratio = 0.4;
+  double density = 1000.0;  ///< kg/m^3
+  double thickness = 1.0;   ///< m, triangle meshes (planar and surfaces)
+  bool strain_enabled = true;
+  std::optional<double> strain_stiffness;  ///< Pa; default 2 mu
+  bool volume_enabled = true;
+  std::optional<double> volume_stiffness;  ///< Pa; default K lambda (K = 2 or 3 columns of F)
+  double volume_min = 1.0, volume_max = 1.0;
+  bool bending_enabled = true;
+  double bending_stiffness = 0.5;  ///< J, surfaces only
+
+  double mu() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+  double lambda() const {
+    return youngs_modulus * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio));
+  }
+};
+
+struct IterationSettings {
+  ForwardSolver solver = ForwardSolver::LocalGlobal;
+  int max_iterations = 10;
+  double tolerance = 1e-6;  ///< m, on the largest nodal change of one iteration
+};
+
+struct SensitivitySettings {
+  SensitivitySolver solver = SensitivitySolver::Krylov;
+  double tolerance = 1e-8;  ///< relative residual
+  int max_iterations = 200;
+};
+
+struct PdSettings {
+  MaterialSettings material;
+  double dt = 0.01;  ///< s
+  Vector gravity;    ///< m/s^2, size d (zero if not given)
+  IterationSettings step;
+  IterationSettings statics{ForwardSolver::Newton, 100, 1e-10};
+  SensitivitySettings jacobian;
+  int threads = 1;
+};
+
+/// The plugin's schema (mesh: meshSchema(), fixed: NodeSet, material, solver settings).
+std::shared_ptr<const ParameterSchema> pdSchema();
+
+/// Reads validated parameters (defaults filled). `dimension` checks the gravity size.
+/// Throws ConfigError for checks the schema cannot express.
+PdSettings parseSettings(const Value& params, const PluginContext& context, int dimension);
+
+}  // namespace softafford::pd

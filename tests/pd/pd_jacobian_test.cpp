@@ -1,0 +1,200 @@
+// The PD Jacobian dq/da against central finite differences of the converged step and static
+// maps (2D, tets, surfaces; at rest and deformed), and VJPs against J^T g.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "pd_test_support.hpp"
+
+namespace softafford::pd::test {
+namespace {
+
+struct Case {
+  const char* name;
+  Mesh mesh;
+  NodeList fixed, contacts;
+  Vector gravity;
+  Vector small_action, large_action;  // per step / static
+};
+
+Case square2d() {
+  Case c{"2d", makeRectangle(0.1, 0.1, 0.02), {}, {}, Vector(), Vector(), Vector()};
+  c.fixed = nodesAt(c.mesh, 1, 0.0);
+  c.contacts = {30, 23};  // (0, 0.1) top-left corner and (0.1, 0.06) on the right edge
+  c.gravity = Vector2(0.0, -9.81);
+  c.small_action = Vector(4);
+  c.small_action << 1e-3, 5e-4, 8e-4, -3e-4;
+  c.large_action = Vector(4);
+  c.large_action << -0.01, 0.02, 0.015, 0.01;
+  return c;
+}
+
+Case tets() {
+  Case c{"tets", makeBox(0.04, 0.02, 0.02, 0.01), {}, {}, Vector(), Vector(), Vector()};
+  c.fixed = nodesAt(c.mesh, 0, 0.0);
+  const NodeList tip = nodesAt(c.mesh, 0, 0.04);
+  c.contacts = {tip.front(), tip.back()};
+  c.gravity = Vector3(0.0, 0.0, -9.81);
+  c.small_action = Vector(6);
+  c.small_action << 2e-4, 1e-4, -3e-4, -1e-4, 2e-4, 1e-4;
+  c.large_action = Vector(6);
+  c.large_action << 0.004, 0.002, -0.006, 0.003, -0.002, -0.004;
+  return c;
+}
+
+Case surface() {
+  Case c{"surface", makeRectangleSurface(0.1, 0.1, 0.025), {}, {}, Vector(), Vector(), Vector()};
+  c.fixed = nodesAt(c.mesh, 1, 0.0);
+  c.contacts = {20, 24};  // top corners
+  c.gravity = Vector3(0.0, 0.0, -9.81);
+  c.small_action = Vector(6);
+  c.small_action << 1e-3, 5e-4, 2e-3, -5e-4, 3e-4, 1e-3;
+  c.large_action = Vector(6);
+  c.large_action << -0.01, 0.01, 0.02, 0.01, 0.005, 0.03;
+  return c;
+}
+
+std::unique_ptr<PdModel> build(const Case& c) {
+  PdSettings s = tightSettings();
+  s.gravity = c.gravity;
+  auto model = std::make_unique<PdModel>(c.mesh, c.fixed, s);
+  model->setContacts(c.contacts);
+  return model;
+}
+
+double stepError(PdModel& model, const Vector& q0, const Vector& v0, const Vector& a) {
+  const Matrix fd = finiteDifferenceJacobian(model, JacobianMode::Step, q0, v0, a, 1e-6);
+  Matrix J;
+  const SolveReport r = model.jacobian(JacobianMode::Step, J);
+  EXPECT_TRUE(r.converged) << r.message;
+  return maxRelativeColumnError(J, fd);
+}
+
+double staticError(PdModel& model, const Vector& q0, const Vector& a) {
+  const Matrix fd =
+      finiteDifferenceJacobian(model, JacobianMode::Static, q0, Vector::Zero(q0.size()), a, 1e-6);
+  Matrix J;
+  const SolveReport r = model.jacobian(JacobianMode::Static, J);
+  EXPECT_TRUE(r.converged) << r.message;
+  return maxRelativeColumnError(J, fd);
+}
+
+class PdJacobian : public ::testing::TestWithParam<int> {
+ protected:
+  Case make() const {
+    switch (GetParam()) {
+      case 0:
+        return square2d();
+      case 1:
+        return tets();
+      default:
+        return surface();
+    }
+  }
+};
+
+TEST_P(PdJacobian, StepModeMatchesFiniteDifferencesAtRest) {
+  const Case c = make();
+  auto model = build(c);
+  const double error =
+      stepError(*model, c.mesh.rest, Vector::Zero(c.mesh.rest.size()), c.small_action);
+  std::printf("[%s] step mode at rest: max relative column error %.3e\n", c.name, error);
+  EXPECT_LE(error, 1e-5);
+}
+
+TEST_P(PdJacobian, StepModeMatchesFiniteDifferencesWhenDeformed) {
+  const Case c = make();
+  auto model = build(c);
+  for (int k = 0; k < 5; ++k) {
+    const SolveReport r = model->step(c.large_action / 5.0);
+    ASSERT_TRUE(r.converged) << r.message << " after " << r.iterations;
+  }
+  const Vector q0 = model->positions(), v0 = model->velocities();
+  ASSERT_GT(v0.norm(), 0.0);
+  const double error = stepError(*model, q0, v0, c.small_action);
+  std::printf("[%s] step mode deformed: max relative column error %.3e\n", c.name, error);
+  EXPECT_LE(error, 1e-5);
+}
+
+TEST_P(PdJacobian, StaticModeMatchesFiniteDifferencesAtRestAndDeformed) {
+  const Case c = make();
+  auto model = build(c);
+  const double at_rest = staticError(*model, c.mesh.rest, c.small_action);
+  ASSERT_TRUE(model->solveStatic(c.large_action).converged);
+  const Vector deformed_state = model->positions();  // a copy: the FD runs change the state
+  const double deformed = staticError(*model, deformed_state, c.small_action);
+  std::printf("[%s] static mode: max relative column error %.3e at rest, %.3e deformed\n", c.name,
+              at_rest, deformed);
+  EXPECT_LE(at_rest, 1e-5);
+  EXPECT_LE(deformed, 1e-5);
+}
+
+TEST_P(PdJacobian, VjpMatchesJacobianTransposeTimesG) {
+  const Case c = make();
+  auto model = build(c);
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(model->step(c.large_action / 3.0).converged);
+  std::mt19937 rng(42);
+  std::normal_distribution<double> n01;
+  Vector g(model->positions().size());
+  for (Index i = 0; i < g.size(); ++i) g(i) = n01(rng);
+  for (JacobianMode mode : {JacobianMode::Step, JacobianMode::Static}) {
+    Matrix J;
+    ASSERT_TRUE(model->jacobian(mode, J).converged);
+    Vector vjp;
+    const SolveReport r = model->vectorJacobianProduct(mode, g, vjp);
+    ASSERT_TRUE(r.converged) << r.message;
+    const Vector expected = J.transpose() * g;
+    const double rel = (vjp - expected).norm() / expected.norm();
+    std::printf("[%s] %s VJP relative error %.3e\n", c.name, jacobianModeName(mode), rel);
+    EXPECT_LE(rel, 1e-8);
+  }
+}
+
+TEST_P(PdJacobian, FixedPointSchemeAgreesWithKrylov) {
+  const Case c = make();
+  auto model = build(c);
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(model->step(c.large_action / 3.0).converged);
+  Matrix J_krylov, J_fixed;
+  ASSERT_TRUE(model->jacobian(JacobianMode::Step, J_krylov).converged);
+  model->mutableSettings().jacobian.solver = SensitivitySolver::FixedPoint;
+  const SolveReport r = model->jacobian(JacobianMode::Step, J_fixed);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_EQ(r.method, "fixed-point");
+  const double error = maxRelativeColumnError(J_fixed, J_krylov);
+  std::printf("[%s] fixed point (%d iterations) vs Krylov: %.3e\n", c.name, r.iterations, error);
+  EXPECT_LE(error, 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Meshes, PdJacobian, ::testing::Values(0, 1, 2), [](const ::testing::TestParamInfo<int>& info) {
+      return std::string(info.param == 0 ? "Planar" : info.param == 1 ? "Tets" : "Surface");
+    });
+
+TEST(PdJacobianStructure, FixedRowsAreZeroAndContactRowsIdentity) {
+  const Case c = square2d();
+  auto model = build(c);
+  ASSERT_TRUE(model->step(c.small_action).converged);
+  Matrix J;
+  ASSERT_TRUE(model->jacobian(JacobianMode::Step, J).converged);
+  for (int f : c.fixed) EXPECT_EQ(J.middleRows(2 * f, 2).norm(), 0.0);
+  for (size_t j = 0; j < c.contacts.size(); ++j) {
+    Matrix e = Matrix::Zero(2, J.cols());
+    e.block(0, 2 * j, 2, 2).setIdentity();
+    EXPECT_EQ((J.middleRows(2 * c.contacts[j], 2) - e).norm(), 0.0);
+  }
+}
+
+TEST(PdJacobianStructure, NonConvergenceIsReported) {
+  const Case c = square2d();
+  auto model = build(c);
+  model->mutableSettings().jacobian = {SensitivitySolver::Krylov, 1e-14, 1};
+  ASSERT_TRUE(model->step(c.large_action).converged);
+  Matrix J;
+  const SolveReport r = model->jacobian(JacobianMode::Static, J);
+  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.message.empty());
+  EXPECT_GT(r.residual, 1e-14);
+}
+
+}  // namespace
+}  // namespace softafford::pd::test

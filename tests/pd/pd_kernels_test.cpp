@@ -1,0 +1,182 @@
+// Projections and their derivatives against finite differences; polar decompositions;
+// the bending stencil.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <random>
+
+#include "constraint_group.hpp"
+#include "mesh_constraints.hpp"
+#include "rotation_kernels.hpp"
+
+namespace softafford::pd {
+namespace {
+
+ConstraintGroup group(ProjectionKind kind, int d, int K, double lo = 1.0, double hi = 1.0) {
+  ConstraintGroup g;
+  g.kind = kind;
+  g.dim = d;
+  g.cols = K;
+  g.nodes_per = K == 1 ? 4 : K + 1;
+  g.range_min = lo;
+  g.range_max = hi;
+  g.rest_norm = {0.3};
+  return g;
+}
+
+Eigen::MatrixXd randomF(int d, int K, double amplitude, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::MatrixXd F = Eigen::MatrixXd::Identity(d, K);
+  for (int r = 0; r < d; ++r)
+    for (int c = 0; c < K; ++c) F(r, c) += amplitude * u(rng);
+  // a rigid rotation on top, so that rotations are not near the identity
+  if (d == 3) {
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(0.7 + seed * 0.1, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+    F = R * F;
+  } else {
+    Eigen::Matrix2d R;
+    const double t = 0.9;
+    R << std::cos(t), -std::sin(t), std::sin(t), std::cos(t);
+    F = R * F;
+  }
+  return F;
+}
+
+// max |dP_analytic - dP_fd| / max |dP_fd|
+double derivativeError(const ConstraintGroup& g, const Eigen::MatrixXd& F) {
+  const int d = static_cast<int>(F.rows()), K = static_cast<int>(F.cols());
+  const Eigen::MatrixXd dP = projectionDerivative(g, 0, F, nullptr);
+  Eigen::MatrixXd fd(d * K, d * K);
+  const double eps = 1e-6;
+  for (int m = 0; m < d; ++m)
+    for (int n = 0; n < K; ++n) {
+      Eigen::MatrixXd Fp = F, Fm = F;
+      Fp(m, n) += eps;
+      Fm(m, n) -= eps;
+      const Eigen::MatrixXd D =
+          (projectOne(g, 0, Fp, nullptr) - projectOne(g, 0, Fm, nullptr)) / (2 * eps);
+      for (int r = 0; r < d; ++r)
+        for (int c = 0; c < K; ++c) fd(r * K + c, m * K + n) = D(r, c);
+    }
+  return (dP - fd).cwiseAbs().maxCoeff() / std::max(fd.cwiseAbs().maxCoeff(), 1e-12);
+}
+
+struct Shape {
+  int d, K;
+};
+
+TEST(PdKernels, RotationDerivativeMatchesFiniteDifferences) {
+  for (Shape s : {Shape{2, 2}, Shape{3, 3}, Shape{3, 2}})
+    for (double amplitude : {0.05, 0.3})
+      for (unsigned seed = 1; seed <= 3; ++seed) {
+        const ConstraintGroup g = group(ProjectionKind::Rotation, s.d, s.K);
+        EXPECT_LT(derivativeError(g, randomF(s.d, s.K, amplitude, seed)), 1e-7)
+            << s.d << "x" << s.K << " amplitude " << amplitude << " seed " << seed;
+      }
+}
+
+TEST(PdKernels, VolumeDerivativeMatchesFiniteDifferences) {
+  for (Shape s : {Shape{2, 2}, Shape{3, 3}, Shape{3, 2}})
+    for (auto [lo, hi] : {std::pair{1.0, 1.0}, std::pair{0.95, 1.05}})
+      for (unsigned seed = 1; seed <= 3; ++seed) {
+        const ConstraintGroup g = group(ProjectionKind::Volume, s.d, s.K, lo, hi);
+        const Eigen::MatrixXd F = randomF(s.d, s.K, 0.25, seed);
+        EXPECT_LT(derivativeError(g, F), 1e-7)
+            << s.d << "x" << s.K << " range [" << lo << ", " << hi << "] seed " << seed;
+      }
+}
+
+TEST(PdKernels, VolumeDerivativeOnTheManifoldIsTheTangentProjector) {
+  // F with det F = 1 exactly: range [1, 1] must not give the identity.
+  const ConstraintGroup g = group(ProjectionKind::Volume, 2, 2);
+  Eigen::MatrixXd F(2, 2);
+  F << 2.0, 0.0, 0.0, 0.5;
+  EXPECT_LT(derivativeError(g, F), 1e-7);
+  const Eigen::MatrixXd dP = projectionDerivative(g, 0, F, nullptr);
+  EXPECT_NEAR((dP - Eigen::MatrixXd::Identity(4, 4)).norm(), 1.0, 1e-9);  // rank-1 deficit
+}
+
+TEST(PdKernels, VolumeProjectionIsTheClosestPointOnTheManifold) {
+  for (Shape s : {Shape{2, 2}, Shape{3, 3}, Shape{3, 2}}) {
+    const ConstraintGroup g = group(ProjectionKind::Volume, s.d, s.K, 1.0, 1.0);
+    const Eigen::MatrixXd F = randomF(s.d, s.K, 0.3, 7);
+    const Eigen::MatrixXd P = projectOne(g, 0, F, nullptr);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(P);
+    EXPECT_NEAR(svd.singularValues().prod(), 1.0, 1e-12);
+    // Optimality: no nearby point of the manifold is closer (random tangent perturbations).
+    std::mt19937 rng(3);
+    std::normal_distribution<double> n01;
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::MatrixXd Q = P;
+      for (int k = 0; k < Q.size(); ++k) Q(k) += 1e-3 * n01(rng);
+      const Eigen::JacobiSVD<Eigen::MatrixXd> sq(Q, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      Eigen::VectorXd sv = sq.singularValues();
+      sv *= std::pow(1.0 / sv.prod(), 1.0 / sv.size());  // back onto prod = 1
+      Q = sq.matrixU() * sv.asDiagonal() * sq.matrixV().transpose();
+      EXPECT_GE((F - Q).norm(), (F - P).norm() - 1e-12);
+    }
+  }
+}
+
+TEST(PdKernels, BendingDerivativeMatchesFiniteDifferences) {
+  const ConstraintGroup g = group(ProjectionKind::Bending, 3, 1);
+  Eigen::MatrixXd e(3, 1);
+  e << 0.1, -0.2, 0.25;
+  EXPECT_LT(derivativeError(g, e), 1e-7);
+}
+
+TEST(PdKernels, PolarDecompositionsAreProperAndSymmetric) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Eigen::Matrix3d F = randomF(3, 3, 0.4, seed);
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    const Mat3 R = polarRotation3(F, q);
+    EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+    EXPECT_LT((R.transpose() * R - Mat3::Identity()).norm(), 1e-12);
+    const Mat3 S = R.transpose() * F;
+    EXPECT_LT((S - S.transpose()).norm(), 1e-12 * F.norm());
+    // The same from a warm start far away.
+    Eigen::Quaterniond far(Eigen::AngleAxisd(2.5, Eigen::Vector3d::UnitZ()));
+    EXPECT_LT((polarRotation3(F, far) - R).norm(), 1e-12);
+    const Svd3 svd = signedSvd3(F, R);
+    EXPECT_LT((svd.U * svd.s.asDiagonal() * svd.V.transpose() - F).norm(), 1e-12);
+  }
+  // An inverted tet: the rotation stays proper, the last signed singular value is negative.
+  Mat3 F = Mat3::Identity();
+  F(2, 2) = -0.5;
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  const Mat3 R = polarRotation3(F, q);
+  EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
+  const Svd3 svd = signedSvd3(F, R);
+  EXPECT_NEAR(svd.s(2), -0.5, 1e-12);
+  // 2x2 and 3x2
+  const Mat2 F2 = randomF(2, 2, 0.4, 2);
+  const Svd2 s2 = signedSvd2(F2);
+  EXPECT_LT((s2.U * s2.s.asDiagonal() * s2.V.transpose() - F2).norm(), 1e-13);
+  const Mat32 F32 = randomF(3, 2, 0.4, 2);
+  const Svd32 s32 = svd32(F32);
+  EXPECT_LT((s32.U * s32.s.asDiagonal() * s32.V.transpose() - F32).norm(), 1e-13);
+  EXPECT_NEAR(s32.normal.dot(s32.U.col(0)), 0.0, 1e-13);
+}
+
+TEST(PdKernels, HingeStencilVanishesOnPlanarHinges) {
+  const Eigen::Vector3d x0(0, 0, 0), x1(1.0, 0.1, 0), x2(0.3, 0.9, 0), x3(0.6, -0.8, 0);
+  const Eigen::Vector4d c = hingeStencil(x0, x1, x2, x3);
+  EXPECT_NEAR(c.sum(), 0.0, 1e-14);
+  // any affine image of a planar hinge is flat: the curvature vector vanishes
+  Eigen::Matrix3d A;
+  A << 1.2, 0.3, -0.1, 0.2, 0.8, 0.4, -0.3, 0.5, 1.1;
+  const Eigen::Vector3d t(0.1, 0.2, 0.3);
+  const Eigen::Vector3d e =
+      c(0) * (A * x0 + t) + c(1) * (A * x1 + t) + c(2) * (A * x2 + t) + c(3) * (A * x3 + t);
+  EXPECT_LT(e.norm(), 1e-13);
+  // a folded hinge is not
+  const Eigen::Vector3d x3_up(0.6, -0.8, 0.3);
+  const Eigen::Vector3d folded = c(0) * x0 + c(1) * x1 + c(2) * x2 + c(3) * x3_up;
+  EXPECT_GT(folded.norm(), 0.1);
+}
+
+}  // namespace
+}  // namespace softafford::pd
