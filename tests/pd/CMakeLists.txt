@@ -4,3 +4,8 @@ foreach(name pd_kernels_test pd_jacobian_test pd_physics_test)
   target_link_libraries(${name} PRIVATE softafford_pd_impl GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# core::checkModel (core/src/check_model.cpp) exercised on the PD model.
+add_executable(pd_check_model_test pd_check_model_test.cpp)
+target_link_libraries(pd_check_model_test PRIVATE softafford_pd_impl softafford_core GTest::gtest_main)
+gtest_discover_tests(pd_check_model_test DISCOVERY_TIMEOUT 60)

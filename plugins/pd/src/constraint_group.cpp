@@ -59,7 +59,7 @@ VolumeSpectrum<K> volumeSpectrum(const Eigen::Matrix<double, K, 1>& s_signed, do
   out.active = true;
   const double c = std::clamp(p, lo, hi);
   // Inverted or degenerate elements (p <= 0) are restored towards the positive sheet:
-  // the magnitudes are projected (not the exact closest point; see docs/models/pd.md).
+  // the magnitudes are projected (not the exact closest point; see plugins/pd/README.md).
   Eigen::Matrix<double, K, 1> s = s_signed.cwiseAbs().cwiseMax(1e-9);
   out.s = s;
   const double kappa = solveKappa<K>(s, c);

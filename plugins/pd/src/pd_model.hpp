@@ -6,7 +6,7 @@
 // jacobian()/vectorJacobianProduct(): implicit differentiation of grad g = 0 at the current
 // state with the exact Hessian H = A - dA (A: the constant PD matrix, dA: the projections'
 // derivative), solved by CG/MINRES preconditioned with A's CHOLMOD factor or by the paper's
-// fixed-point scheme (eq. 17). See docs/models/pd.md.
+// fixed-point scheme (eq. 17). See plugins/pd/README.md.
 #pragma once
 
 #include <memory>

@@ -1,0 +1,133 @@
+// PD model timings: step, Jacobian (l = 2 contacts, step and static modes), VJP and
+// step + Jacobian, on 1 and 2 threads, for 2D squares and boxes of tets.
+//   build/bin/pd_bench --benchmark_min_time=0.2
+// Settings: the defaults (10 local/global iterations, tolerance 1e-6 m; Jacobian by PCG with
+// relative residual 1e-8), E = 1e4 Pa, nu = 0.4, rho = 1000 kg/m^3, dt = 0.01 s.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "pd_model.hpp"
+#include "softafford/mesh_io.hpp"
+
+namespace {
+using namespace softafford;
+using namespace softafford::pd;
+
+struct BenchCase {
+  std::string name;
+  Mesh mesh;
+};
+
+std::vector<BenchCase> cases() {
+  return {
+      {"2d_121", makeRectangle(0.1, 0.1, 0.01)},      {"2d_441", makeRectangle(0.1, 0.1, 0.005)},
+      {"2d_1681", makeRectangle(0.1, 0.1, 0.0025)},   {"tet_1000", makeBox(0.09, 0.09, 0.09, 0.01)},
+      {"tet_2197", makeBox(0.12, 0.12, 0.12, 0.01)},  {"tet_4913", makeBox(0.16, 0.16, 0.16, 0.01)},
+      {"tet_19683", makeBox(0.26, 0.26, 0.26, 0.01)},
+  };
+}
+
+struct Fixture {
+  std::unique_ptr<PdModel> model;
+  Vector q0, v0, action, g;
+};
+
+Fixture& fixture(const BenchCase& c, int threads) {
+  static std::map<std::pair<std::string, int>, Fixture> cache;
+  Fixture& f = cache[{c.name, threads}];
+  if (f.model) return f;
+  const Mesh& mesh = c.mesh;
+  const int d = mesh.dimension, up = d - 1;  // y in 2D, z in 3D
+  double top = 0.0;
+  for (int i = 0; i < mesh.nodeCount(); ++i) top = std::max(top, mesh.rest(d * i + up));
+  NodeList fixed, top_nodes;
+  for (int i = 0; i < mesh.nodeCount(); ++i) {
+    if (mesh.rest(d * i + up) < 1e-9) fixed.push_back(i);
+    if (mesh.rest(d * i + up) > top - 1e-9) top_nodes.push_back(i);
+  }
+  PdSettings s;
+  s.threads = threads;
+  f.model = std::make_unique<PdModel>(mesh, fixed, s);
+  f.model->setContacts({top_nodes.front(), top_nodes.back()});
+  f.action = Vector::Zero(2 * d);
+  f.action(up) = 2e-4;  // 0.02 m/s * dt
+  f.action(d + up) = 2e-4;
+  f.action(0) = -1e-4;
+  // a deformed starting state: 20 steps of the action
+  for (int k = 0; k < 20; ++k) f.model->step(f.action);
+  f.q0 = f.model->positions();
+  f.v0 = f.model->velocities();
+  f.g = Vector::Ones(f.q0.size());
+  return f;
+}
+
+void stepBench(benchmark::State& state, const BenchCase& c, int threads) {
+  Fixture& f = fixture(c, threads);
+  int iterations = 0;
+  for (auto _ : state) {
+    f.model->setState(f.q0, f.v0);
+    iterations = f.model->step(f.action).iterations;
+  }
+  state.counters["pd_iterations"] = iterations;
+}
+
+void jacobianBench(benchmark::State& state, const BenchCase& c, int threads, JacobianMode mode) {
+  Fixture& f = fixture(c, threads);
+  f.model->setState(f.q0, f.v0);
+  f.model->step(f.action);
+  Matrix J;
+  SolveReport r;
+  for (auto _ : state) r = f.model->jacobian(mode, J);
+  state.counters["krylov_iterations"] = r.iterations;
+  state.counters["converged"] = r.converged;
+}
+
+void vjpBench(benchmark::State& state, const BenchCase& c, int threads) {
+  Fixture& f = fixture(c, threads);
+  f.model->setState(f.q0, f.v0);
+  f.model->step(f.action);
+  Vector out;
+  SolveReport r;
+  for (auto _ : state) r = f.model->vectorJacobianProduct(JacobianMode::Step, f.g, out);
+  state.counters["krylov_iterations"] = r.iterations;
+}
+
+void stepJacobianBench(benchmark::State& state, const BenchCase& c, int threads) {
+  Fixture& f = fixture(c, threads);
+  Matrix J;
+  for (auto _ : state) {
+    f.model->setState(f.q0, f.v0);
+    f.model->step(f.action);
+    f.model->jacobian(JacobianMode::Step, J);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  static const std::vector<BenchCase> all = cases();
+  for (const BenchCase& c : all)
+    for (int threads : {1, 2}) {
+      const std::string suffix = c.name + "/threads:" + std::to_string(threads);
+      benchmark::RegisterBenchmark(("step/" + suffix).c_str(), stepBench, c, threads)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("jacobian_step/" + suffix).c_str(), jacobianBench, c, threads,
+                                   JacobianMode::Step)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("jacobian_static/" + suffix).c_str(), jacobianBench, c, threads,
+                                   JacobianMode::Static)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("vjp/" + suffix).c_str(), vjpBench, c, threads)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("step_plus_jacobian/" + suffix).c_str(), stepJacobianBench, c,
+                                   threads)
+          ->Unit(benchmark::kMillisecond);
+    }
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
