@@ -188,7 +188,21 @@ std::string checkModelJson(const CheckModelReport& report) {
   w.key("static");
   writeMode(w, report.statics);
   w.endObject();
-  w.key("timings_ms");
+  // The summary keys of `softafford check-model` (issue contract), beside the details above.
+  w.key("jacobian_fd_max_rel_error").beginObject();
+  w.field("step", report.step.jacobian_fd_max_rel_error);
+  w.field("static", report.statics.jacobian_fd_max_rel_error);
+  w.endObject();
+  w.field("vjp_rel_error",
+          std::max(report.step.vjp_rel_error, report.statics.vjp_rel_error));
+  w.key("solver_iterations").beginObject();
+  w.field("step", report.step.forward.iterations);
+  w.field("solve_static", report.statics.forward.iterations);
+  w.field("jacobian_step", report.step.jacobian.iterations);
+  w.field("jacobian_static", report.statics.jacobian.iterations);
+  w.field("vjp", report.step.vjp.iterations);
+  w.endObject();
+  w.key("timing_ms");
   w.beginObject();
   w.field("step", report.step.forward_ms);
   w.field("solve_static", report.statics.forward_ms);

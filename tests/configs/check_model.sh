@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# `softafford check-model` on a pipeline: exit 0 (every check within tolerance) and the keys
+# of check.json.
+set -uo pipefail
+cli=$1
+config=$2
+out=$(mktemp -d "${TMPDIR:-/tmp}/softafford-check-XXXXXX")
+trap 'rm -rf "$out"' EXIT
+"$cli" check-model "$config" --out "$out" || { echo "check-model failed on $config" >&2; exit 1; }
+for key in jacobian_fd_max_rel_error vjp_rel_error solver_iterations timing_ms nodes elements; do
+  grep "\"$key\"" "$out/check.json" >/dev/null || { echo "check.json lacks $key" >&2; exit 1; }
+done
