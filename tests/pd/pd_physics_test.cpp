@@ -124,6 +124,7 @@ TEST(PdPhysics, LocalGlobalEnergyDecreasesInALargeDeformationStep) {
     const int d = mesh.dimension;
     const NodeList fixed = nodesAt(mesh, d == 2 ? 1 : 0, 0.0);
     PdModel model(mesh, fixed, s);
+    model.recordObjectiveTrace(true);
     const NodeList far = nodesAt(mesh, d == 2 ? 1 : 0, d == 2 ? 0.1 : 0.04);
     model.setContacts({far.front(), far.back()});
     Vector action = Vector::Zero(2 * d);

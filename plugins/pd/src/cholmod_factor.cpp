@@ -9,6 +9,8 @@ namespace {
 void quietCommon(cholmod_common& c) {
   cholmod_start(&c);
   c.print = 0;
+  // The reference BLAS of this platform makes supernodal solves slow for the sizes used here.
+  c.supernodal = CHOLMOD_SIMPLICIAL;
   c.error_handler = nullptr;
 }
 

@@ -22,22 +22,25 @@ namespace {
 template <int K>
 double solveKappa(const Eigen::Matrix<double, K, 1>& s, double c) {
   const double lower = -0.25 * s.cwiseAbs2().minCoeff();
-  double kappa = 0.0;
-  const double log_c = std::log(c);
-  for (int it = 0; it < 100; ++it) {
-    double f = -log_c, df = 0.0;
+  // First-order guess: sigma'_i ~ s_i + kappa / s_i.
+  double kappa = (c / s.prod() - 1.0) / s.cwiseAbs2().cwiseInverse().sum();
+  if (kappa <= lower) kappa = 0.5 * lower;
+  for (int it = 0; it < 60; ++it) {
+    double product = 1.0, df = 0.0;
     for (int k = 0; k < K; ++k) {
       const double r = std::sqrt(std::max(s(k) * s(k) + 4.0 * kappa, 0.0));
       const double phi = 0.5 * (s(k) + r);
-      f += std::log(phi);
+      product *= phi;
       df += 1.0 / (r * phi);
     }
+    const double f = std::log(product / c);
     if (!std::isfinite(f) || !std::isfinite(df) || df <= 0.0) break;
+    if (std::abs(f) <= 1e-15) break;
     double next = kappa - f / df;
     if (next <= lower) next = 0.5 * (kappa + lower);
     const double change = std::abs(next - kappa);
     kappa = next;
-    if (change <= 1e-17 * (1.0 + std::abs(kappa)) || std::abs(f) < 1e-16) break;
+    if (change <= 1e-15 * std::abs(kappa)) break;
   }
   return kappa;
 }

@@ -191,9 +191,12 @@ SolveReport PdModel::localGlobal(SystemMode mode, const Eigen::MatrixXd* Y, Eige
     const Eigen::MatrixXd previous = X;
     system_->globalSolve(mode, rhs, X);
     const double change = maxFreeChange(*system_, X, previous);
-    trace_.push_back(system_->objective(mode, X, Y, &P));
     report.iterations = k;
     report.residual = change;
+    const bool last = change <= it.tolerance || k == it.max_iterations;
+    // The projections at X feed the next local step; after the last one they are only
+    // needed for the objective trace.
+    if (!last || record_trace_) trace_.push_back(system_->objective(mode, X, Y, &P));
     if (change <= it.tolerance) {
       report.converged = true;
       break;

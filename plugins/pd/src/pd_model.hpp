@@ -47,7 +47,10 @@ class PdModel : public DeformationModel {
 
   // Beyond the SDK interface (tests, benchmarks, diagnostics).
   /// Objective g after each iteration of the last step()/solveStatic() (entry 0: the start).
+  /// With local/global, the value after the last iteration is recorded only if
+  /// recordObjectiveTrace(true) was called (it costs one more local step).
   const std::vector<double>& lastObjectiveTrace() const { return trace_; }
+  void recordObjectiveTrace(bool on) { record_trace_ = on; }
   /// PD elastic energy sum_i w_i/2 ||F_i - P(F_i)||^2 at the current state (J).
   double elasticEnergy();
   /// Elastic forces -dE/dq at the current state on every node (d*n, N).
@@ -80,6 +83,7 @@ class PdModel : public DeformationModel {
   std::unique_ptr<PdSystem> system_;
   Vector q_, v_;
   std::vector<double> trace_;
+  bool record_trace_ = false;
   std::vector<std::unique_ptr<CholmodFactor::Workspace>> workspaces_;
 };
 

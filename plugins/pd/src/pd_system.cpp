@@ -13,18 +13,30 @@ namespace softafford::pd {
 namespace {
 using Triplet = Eigen::Triplet<double>;
 
-// out = S * D for a row-major sparse S, rows in parallel.
+// out = S * D for a row-major sparse S, rows in parallel. D is copied to row-major storage so
+// that every nonzero updates the columns of one contiguous row.
 void sparseTimesDense(const Eigen::SparseMatrix<double, Eigen::RowMajor>& S,
                       const Eigen::MatrixXd& D, Eigen::MatrixXd& out, int threads) {
-  out.setZero(S.rows(), D.cols());
+  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const RowMajorMatrix Drm = D;
+  RowMajorMatrix result(S.rows(), D.cols());
   const int* outer = S.outerIndexPtr();
   const int* inner = S.innerIndexPtr();
   const double* values = S.valuePtr();
   const Index rows = S.rows(), cols = D.cols();
+  const double* src = Drm.data();
+  double* dst = result.data();
 #pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-  for (Index r = 0; r < rows; ++r)
-    for (int k = outer[r]; k < outer[r + 1]; ++k)
-      for (Index c = 0; c < cols; ++c) out(r, c) += values[k] * D(inner[k], c);
+  for (Index r = 0; r < rows; ++r) {
+    double* y = dst + r * cols;
+    for (Index c = 0; c < cols; ++c) y[c] = 0.0;
+    for (int k = outer[r]; k < outer[r + 1]; ++k) {
+      const double v = values[k];
+      const double* x = src + static_cast<Index>(inner[k]) * cols;
+      for (Index c = 0; c < cols; ++c) y[c] += v * x[c];
+    }
+  }
+  out = result;
 }
 }  // namespace
 
