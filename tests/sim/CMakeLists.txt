@@ -3,23 +3,32 @@ include(GoogleTest)
 
 add_executable(sim_marker_stream_test marker_stream_test.cpp)
 target_link_libraries(sim_marker_stream_test PRIVATE softafford_sim_tissue_impl GTest::gtest_main)
-gtest_discover_tests(sim_marker_stream_test)
+gtest_discover_tests(sim_marker_stream_test TEST_PREFIX "sim.")
 
 add_executable(sim_grasp_test grasp_test.cpp)
 target_link_libraries(sim_grasp_test PRIVATE softafford_sim_tissue_impl GTest::gtest_main)
-gtest_discover_tests(sim_grasp_test)
+gtest_discover_tests(sim_grasp_test TEST_PREFIX "sim.")
 
 add_executable(sim_vtk_writer_test vtk_writer_test.cpp)
 target_link_libraries(sim_vtk_writer_test PRIVATE SoftAfford::sdk GTest::gtest_main)
-gtest_discover_tests(sim_vtk_writer_test)
+gtest_discover_tests(sim_vtk_writer_test TEST_PREFIX "sim.")
 
 # These run on the pd model (plugins/pd).
 add_executable(sim_tissue_world_test sim_tissue_world_test.cpp)
 target_link_libraries(sim_tissue_world_test PRIVATE softafford_sim_tissue_impl softafford_pd_impl
                       GTest::gtest_main)
-gtest_discover_tests(sim_tissue_world_test)
+gtest_discover_tests(sim_tissue_world_test TEST_PREFIX "sim.")
 
 add_executable(sim_jacobian_transpose_test jacobian_transpose_test.cpp)
 target_link_libraries(sim_jacobian_transpose_test PRIVATE softafford_jacobian_transpose_impl
                       softafford_pd_impl GTest::gtest_main)
-gtest_discover_tests(sim_jacobian_transpose_test)
+gtest_discover_tests(sim_jacobian_transpose_test TEST_PREFIX "sim.")
+
+# The pre-tension pipeline converges (exit status 0: distance within 0.1 mm of its target,
+# both markers within 0.1 mm of their line). About 600 control steps.
+if(TARGET softafford)
+  add_test(NAME sim_config_pretension_jt
+           COMMAND softafford run ${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/pretension_jt_run)
+  set_tests_properties(sim_config_pretension_jt PROPERTIES TIMEOUT 600)
+endif()
