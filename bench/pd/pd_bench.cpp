@@ -80,7 +80,10 @@ void jacobianBench(benchmark::State& state, const BenchCase& c, int threads, Jac
   f.model->step(f.action);
   Matrix J;
   SolveReport r;
-  for (auto _ : state) r = f.model->jacobian(mode, J);
+  for (auto _ : state) {
+    f.model->clearWarmStart();  // cold: from a zero initial guess
+    r = f.model->jacobian(mode, J);
+  }
   state.counters["krylov_iterations"] = r.iterations;
   state.counters["converged"] = r.converged;
 }
@@ -95,14 +98,34 @@ void vjpBench(benchmark::State& state, const BenchCase& c, int threads) {
   state.counters["krylov_iterations"] = r.iterations;
 }
 
+// One control cycle from a fixed state: step, then the step-mode Jacobian from a zero guess.
 void stepJacobianBench(benchmark::State& state, const BenchCase& c, int threads) {
   Fixture& f = fixture(c, threads);
   Matrix J;
   for (auto _ : state) {
     f.model->setState(f.q0, f.v0);
     f.model->step(f.action);
+    f.model->clearWarmStart();
     f.model->jacobian(JacobianMode::Step, J);
   }
+}
+
+// Control cycles along a trajectory (the state moves on each step, as in MPC): step, then the
+// Jacobian warm-started from the previous cycle's. Restarts from the fixture's state every
+// 100 cycles.
+void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads) {
+  Fixture& f = fixture(c, threads);
+  Matrix J;
+  f.model->setState(f.q0, f.v0);
+  f.model->clearWarmStart();
+  int cycle = 0;
+  double krylov = 0.0;
+  for (auto _ : state) {
+    if (++cycle % 100 == 0) f.model->setState(f.q0, f.v0);
+    f.model->step(f.action);
+    krylov += f.model->jacobian(JacobianMode::Step, J).iterations;
+  }
+  state.counters["krylov_iterations"] = krylov / std::max(cycle, 1);
 }
 
 }  // namespace
@@ -124,6 +147,9 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark(("step_plus_jacobian/" + suffix).c_str(), stepJacobianBench, c,
                                    threads)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("trajectory_step_plus_jacobian/" + suffix).c_str(),
+                                   trajectoryBench, c, threads)
           ->Unit(benchmark::kMillisecond);
     }
   benchmark::Initialize(&argc, argv);

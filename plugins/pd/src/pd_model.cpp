@@ -85,6 +85,7 @@ void PdModel::setContacts(const NodeList& nodes) {
   }
   system_->setBoundary(fixed_, nodes);
   contacts_ = nodes;
+  for (Eigen::MatrixXd& w : warm_jacobian_) w.resize(0, 0);
 }
 
 void PdModel::reset() {

@@ -51,6 +51,10 @@ class PdModel : public DeformationModel {
   /// recordObjectiveTrace(true) was called (it costs one more local step).
   const std::vector<double>& lastObjectiveTrace() const { return trace_; }
   void recordObjectiveTrace(bool on) { record_trace_ = on; }
+  /// Jacobian solves start from the previous Jacobian of the same mode; this forgets it.
+  void clearWarmStart() {
+    for (Eigen::MatrixXd& w : warm_jacobian_) w.resize(0, 0);
+  }
   /// PD elastic energy sum_i w_i/2 ||F_i - P(F_i)||^2 at the current state (J).
   double elasticEnergy();
   /// Elastic forces -dE/dq at the current state on every node (d*n, N).
@@ -85,6 +89,7 @@ class PdModel : public DeformationModel {
   std::vector<double> trace_;
   bool record_trace_ = false;
   std::vector<std::unique_ptr<CholmodFactor::Workspace>> workspaces_;
+  Eigen::MatrixXd warm_jacobian_[2];  ///< last free rows of J per mode (initial guesses)
 };
 
 }  // namespace softafford::pd

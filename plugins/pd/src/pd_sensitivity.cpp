@@ -29,7 +29,8 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
   const bool krylov = s.solver == SensitivitySolver::Krylov;
   report.method = krylov ? "krylov" : "fixed-point";
   const Index m = B.cols();
-  X.setZero(B.rows(), m);
+  // X is the initial guess if it has the right shape (warm start), else zero.
+  if (X.rows() != B.rows() || X.cols() != m || !X.allFinite()) X.setZero(B.rows(), m);
   if (m == 0 || B.rows() == 0) return report;
   system_->factor(mode);  // surfaces a singular static problem before the parallel region
   const int chunks = static_cast<int>(std::min<Index>(settings_.threads, m));
@@ -46,7 +47,7 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
       system_->applyPreconditioner(mode, in, out, ws);
     };
     const Eigen::MatrixXd Bc = B.middleCols(begin, end - begin);
-    Eigen::MatrixXd Xc = Eigen::MatrixXd::Zero(Bc.rows(), Bc.cols());
+    Eigen::MatrixXd Xc = X.middleCols(begin, end - begin);
     std::vector<KrylovStats> st =
         krylov ? blockPcg(H, A_inv, Bc, Xc, s.tolerance, s.max_iterations)
                : blockFixedPoint(H, A_inv, Bc, Xc, s.tolerance, s.max_iterations);
@@ -91,7 +92,9 @@ SolveReport PdModel::jacobian(JacobianMode mode, Matrix& J) {
   const SystemMode sm = systemMode(mode);
   system_->factor(sm);  // throws if a static problem is undetermined
   const PdHessian& hessian = system_->assembleHessian(sm, stateMatrix(q_));
-  Eigen::MatrixXd Z;
+  // Warm start from the last Jacobian of this mode (same contacts): the state usually moved
+  // little since, so far fewer iterations are needed; the tolerance is enforced regardless.
+  Eigen::MatrixXd& Z = warm_jacobian_[sm == SystemMode::Step ? 0 : 1];
   SolveReport report = solveSensitivity(sm, hessian.B, Z, settings_.jacobian);
   J.setZero(static_cast<Index>(d) * mesh_.nodeCount(), static_cast<Index>(d) * l);
   const std::vector<int>& free_nodes = system_->freeNodes();
@@ -113,7 +116,7 @@ SolveReport PdModel::vectorJacobianProduct(JacobianMode mode, const Vector& dL_d
   Eigen::MatrixXd g(static_cast<Index>(d) * free_nodes.size(), 1);
   for (size_t f = 0; f < free_nodes.size(); ++f)
     g.block(d * f, 0, d, 1) = dL_dq.segment(d * free_nodes[f], d);
-  Eigen::MatrixXd beta;
+  Eigen::MatrixXd beta;  // a fresh adjoint: dL/dq changes arbitrarily between calls
   SolveReport report = solveSensitivity(sm, g, beta, settings_.jacobian);
   dL_da.resize(static_cast<Index>(d) * l);
   for (int j = 0; j < l; ++j) dL_da.segment(d * j, d) = dL_dq.segment(d * contacts_[j], d);
