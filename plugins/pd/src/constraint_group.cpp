@@ -15,6 +15,10 @@ bool ConstraintGroup::isQuadratic() const {
 
 namespace {
 
+// Below this many constraints a parallel region costs more than it saves (and, on a loaded
+// machine, a descheduled thread stalls the barrier).
+constexpr int kParallelMinimum = 2048;
+
 // ---- volume projection in singular-value space -------------------------------------------
 
 // The closest sigma' to s (all s > 0) with prod sigma' = c: sigma'_i = (s_i + r_i)/2 with
@@ -269,7 +273,7 @@ double projectAll(ConstraintGroup& g, const Eigen::MatrixXd& X, Eigen::MatrixXd*
     g.warm.assign(count, Eigen::Quaterniond::Identity());
   double energy = 0.0;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : energy) \
-    if (threads > 1)
+    if (threads > 1 && count >= kParallelMinimum)
   for (int i = 0; i < count; ++i) {
     const int* nodes = g.nodesOf(i);
     const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
@@ -293,7 +297,8 @@ void hessianAll(ConstraintGroup& g, const Eigen::MatrixXd& X, std::vector<double
   const bool use_warm = D == 3 && K == 3 && g.kind != ProjectionKind::Bending;
   if (use_warm && static_cast<int>(g.warm.size()) != count)
     g.warm.assign(count, Eigen::Quaterniond::Identity());
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+#pragma omp parallel for num_threads(threads) \
+    schedule(static) if (threads > 1 && count >= kParallelMinimum)
   for (int i = 0; i < count; ++i) {
     const int* nodes = g.nodesOf(i);
     const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));

@@ -33,7 +33,8 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
   if (X.rows() != B.rows() || X.cols() != m || !X.allFinite()) X.setZero(B.rows(), m);
   if (m == 0 || B.rows() == 0) return report;
   system_->factor(mode);  // surfaces a singular static problem before the parallel region
-  const int chunks = static_cast<int>(std::min<Index>(settings_.threads, m));
+  // Columns in parallel, unless the system is so small that a thread costs more than it gains.
+  const int chunks = B.rows() < 1000 ? 1 : static_cast<int>(std::min<Index>(settings_.threads, m));
   std::vector<KrylovStats> stats(m);
   bool minres_used = false;
 #pragma omp parallel for num_threads(chunks) schedule(static, 1) if (chunks > 1)

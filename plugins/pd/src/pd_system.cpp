@@ -26,7 +26,8 @@ void sparseTimesDense(const Eigen::SparseMatrix<double, Eigen::RowMajor>& S,
   const Index rows = S.rows(), cols = D.cols();
   const double* src = Drm.data();
   double* dst = result.data();
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+#pragma omp parallel for num_threads(threads) \
+    schedule(static) if (threads > 1 && rows * cols >= 16384)
   for (Index r = 0; r < rows; ++r) {
     double* y = dst + r * cols;
     for (Index c = 0; c < cols; ++c) y[c] = 0.0;
@@ -347,7 +348,7 @@ const PdHessian& PdSystem::assembleHessian(SystemMode mode, const Eigen::MatrixX
   double* values = hessian_.H.valuePtr();
   const int* outer = hessian_.H.outerIndexPtr();
   const int d = d_, nf = freeCount();
-#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1)
+#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1 && nf >= 1024)
   for (int fa = 0; fa < nf; ++fa) {
     for (int k = incidence_start_[fa]; k < incidence_start_[fa + 1]; ++k) {
       const auto [gi, i, a] = incidence_[k];
