@@ -13,3 +13,7 @@ gtest_discover_tests(fem_cook_membrane_tests)
 add_executable(fem_jacobian_tests jacobian_test.cpp)
 target_link_libraries(fem_jacobian_tests PRIVATE softafford_fem_impl GTest::gtest_main)
 gtest_discover_tests(fem_jacobian_tests)
+
+add_executable(fem_cantilever_tests cantilever_test.cpp)
+target_link_libraries(fem_cantilever_tests PRIVATE softafford_fem_impl GTest::gtest_main)
+gtest_discover_tests(fem_cantilever_tests)

@@ -50,6 +50,7 @@ ElasticSystem::ElasticSystem(const Mesh& mesh, const ElasticParameters& paramete
       node_count_(mesh.nodeCount()),
       parameters_(parameters),
       lame_(Lame::fromYoungPoisson(parameters.youngs_modulus, parameters.poisson_ratio)),
+      rest_(mesh.rest),
       elements_(mesh.elements) {
   const std::string what = "fem: mesh '" + mesh.source + "'";
   if (mesh.isSurface())
@@ -108,6 +109,17 @@ ElasticSystem::ElasticSystem(const Mesh& mesh, const ElasticParameters& paramete
     for (int a = 0; a <= d; ++a)
       nodal_mass_(elements_(e, a)) += parameters.density * volumes_[e] / (d + 1);
   }
+  // Round-off floor: a position error delta gives |dF| <= delta |b| and element forces
+  // V |C| |dF| |b| with |C| <= 2 mu + 3 |lambda| (at small strain).
+  position_roundoff_ = std::numeric_limits<double>::epsilon() * X.cwiseAbs().maxCoeff();
+  const double modulus = 2.0 * lame_.mu + 3.0 * std::abs(lame_.lambda);
+  double sum = 0.0, volume = 0.0;
+  for (int e = 0; e < elements_.rows(); ++e) {
+    sum += std::pow(volumes_[e] * modulus * shape_gradients_[e].squaredNorm(), 2);
+    volume += volumes_[e];
+  }
+  roundoff_force_ = position_roundoff_ * std::sqrt(sum);
+  energy_roundoff_ = 32.0 * std::numeric_limits<double>::epsilon() * modulus * volume;
 }
 
 double ElasticSystem::elementMeasure(int e) const {
@@ -116,9 +128,12 @@ double ElasticSystem::elementMeasure(int e) const {
 
 Eigen::MatrixXd ElasticSystem::deformationGradient(const Vector& q, int e) const {
   const int d = dimension_;
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(d, d);
-  for (int a = 0; a <= d; ++a)
-    F += q.segment(d * elements_(e, a), d) * shape_gradients_[e].block(a, 0, 1, d);
+  // From displacements, not positions: F - I is then accurate even for tiny strains.
+  Eigen::MatrixXd F = Eigen::MatrixXd::Identity(d, d);
+  for (int a = 0; a <= d; ++a) {
+    const int offset = d * elements_(e, a);
+    F += (q.segment(offset, d) - rest_.segment(offset, d)) * shape_gradients_[e].block(a, 0, 1, d);
+  }
   return F;
 }
 
@@ -148,8 +163,12 @@ ElasticEvaluation ElasticSystem::evaluateDim(const Vector& q, Vector* gradient,
   Response<D> response;
   for (int e = 0; e < elements_.rows(); ++e) {
     const Eigen::Matrix<double, N, D> b = shape_gradients_[e].template topLeftCorner<N, D>();
-    MatD<D> F = MatD<D>::Zero();
-    for (int a = 0; a < N; ++a) F += q.template segment<D>(D * elements_(e, a)) * b.row(a);
+    // From displacements, not positions: F - I is then accurate even for tiny strains.
+    MatD<D> F = MatD<D>::Identity();
+    for (int a = 0; a < N; ++a) {
+      const int offset = D * elements_(e, a);
+      F += (q.template segment<D>(offset) - rest_.template segment<D>(offset)) * b.row(a);
+    }
     if (!evaluateLaw(parameters_, lame_, F, hessian != nullptr, response)) {
       result.admissible = false;
       result.bad_element = e;

@@ -54,6 +54,15 @@ class ElasticSystem {
   double elementVolume(int e) const { return volumes_[e]; }
   /// Rest measure (area in 2D, volume in 3D) of element e, m^2 or m^3.
   double elementMeasure(int e) const;
+  /// Round-off of stored positions, m: eps * max |X|. Positions are absolute, so no state is
+  /// known more precisely than this.
+  double positionRoundoff() const { return position_roundoff_; }
+  /// Force noise (N, 2-norm over DoFs) that a position error of positionRoundoff() causes
+  /// through the elastic stiffness: the floor below which no residual can be driven.
+  double roundoffForce() const { return roundoff_force_; }
+  /// Absolute round-off of the elastic energy, J: the laws evaluate terms of size ~modulus
+  /// per unit volume that cancel to O(strain^2) near rest (e.g. I1 - 3 - 2 ln J).
+  double energyRoundoff() const { return energy_roundoff_; }
 
   /// Energy (and, if not null, the gradient dE/dq of size d*n and the Hessian triplets).
   /// With `project_hessian`, each element Hessian is projected onto the positive
@@ -79,11 +88,15 @@ class ElasticSystem {
   int node_count_ = 0;
   ElasticParameters parameters_;
   Lame lame_;
+  Vector rest_;                  // rest positions X: F = I + sum_a (x_a - X_a) b_a^T
   Eigen::MatrixXi elements_;     // rows: d + 1 node indices
   std::vector<double> volumes_;  // rest volume (with thickness in 2D)
   // Shape-function gradients b_a (rows; top-left (d + 1) x d block used): F = sum_a x_a b_a^T.
   std::vector<Eigen::Matrix<double, 4, 3>> shape_gradients_;
   Vector nodal_mass_;
+  double position_roundoff_ = 0.0;
+  double roundoff_force_ = 0.0;
+  double energy_roundoff_ = 0.0;
 };
 
 }  // namespace softafford::fem

@@ -46,6 +46,13 @@ SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double for
   const NewtonSettings& settings = settings_.newton;
   residual_history_.clear();
   const double scale = std::max(force_scale, std::numeric_limits<double>::min());
+  // Residuals below this are round-off: the state cannot be represented more precisely.
+  double inertia_stiffness = 0.0;
+  if (inertia_target)
+    inertia_stiffness =
+        elastic_.nodalMass().norm() * std::sqrt(mesh_.dimension) / (settings_.dt * settings_.dt);
+  const double roundoff_floor =
+      elastic_.roundoffForce() + elastic_.positionRoundoff() * inertia_stiffness;
   Assembly assembly, projected;
   for (int iteration = 0;; ++iteration) {
     assemble(q, inertia_target, true, false, assembly);
@@ -54,8 +61,9 @@ SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double for
                      std::numeric_limits<double>::infinity());
     const Vector r = restrictTo(assembly.gradient, free_dofs_);
     const double norm = r.norm();
+    const double roundoff = roundoff_floor + 1e-13 * assembly.force_magnitude;
     residual_history_.push_back(norm);
-    if (norm <= settings.tolerance * scale || norm <= 1e-13 * assembly.force_magnitude) {
+    if (norm <= settings.tolerance * scale || norm <= roundoff) {
       SolveReport report;
       report.method = "newton";
       report.iterations = iteration;
@@ -81,11 +89,11 @@ SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double for
           iteration, norm / scale);
     const Vector direction = -cholesky_.solve(r);
     const double slope = r.dot(direction);
-    const double noise = 1e-12 * assembly.potential_magnitude;
+    const double noise = 1e-12 * assembly.potential_magnitude + elastic_.energyRoundoff();
     double alpha = 1.0;
     bool accepted = false;
     Vector trial;
-    for (int backtrack = 0; backtrack < 60 && !accepted; ++backtrack, alpha *= 0.5) {
+    for (int backtrack = 0; backtrack < 40 && !accepted; ++backtrack, alpha *= 0.5) {
       trial = q;
       addTo(trial, free_dofs_, direction, alpha);
       bool admissible = false;
@@ -164,13 +172,16 @@ SolveReport FemModel::solve(bool inertia, const Vector& action) {
       ok = last.converged;
     }
     last.iterations = iterations;
+    // Splitting the action helps only when a solve failed far from a solution (inverted
+    // elements, no descent); not when it stalled close to one.
+    if (!ok && std::isfinite(last.residual) && last.residual < 1e-6) break;
     if (!ok) continue;
     v_ = inertia ? Vector((q - q_) / h) : Vector::Zero(q_.size());
     q_ = q;
     return last;
   }
   last.converged = false;
-  last.message += " (also with the action split into up to 16 increments; state unchanged)";
+  last.message += "; the state is unchanged";
   return last;
 }
 
