@@ -5,6 +5,7 @@
 // relative residual 1e-8), E = 1e4 Pa, nu = 0.4, rho = 1000 kg/m^3, dt = 0.01 s.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -50,6 +51,9 @@ Fixture& fixture(const BenchCase& c, int threads) {
   }
   PdSettings s;
   s.threads = threads;
+  // PD_BENCH_JACOBIAN_TOLERANCE overrides the Jacobian solver's relative residual (default 1e-8).
+  if (const char* tol = std::getenv("PD_BENCH_JACOBIAN_TOLERANCE"))
+    s.jacobian.tolerance = std::atof(tol);
   f.model = std::make_unique<PdModel>(mesh, fixed, s);
   f.model->setContacts({top_nodes.front(), top_nodes.back()});
   f.action = Vector::Zero(2 * d);
