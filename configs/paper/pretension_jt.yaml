@@ -8,14 +8,15 @@
 # in 5 Newton substeps per control period, with 10 um marker noise. So model and plant differ
 # in mesh, material and dynamics.
 #
-# Tuning: the task is ill-conditioned for a gradient law.
-# The loop matrix J_plant J_model^T Q has eigenvalues spread by a factor of about 300 for any
-# choice of weights (the rotation of the marker pair is hard to produce), so the gain is set
-# by stability of the fast mode (gain * dt * lambda_max ~ 1.4 with the distance weighted 40x)
-# and convergence takes about 600 steps. Higher gains (or max_speed) make the fast mode chatter
-# at the speed bound; a plant as heavy as the model (density 1000) makes the loop excite the
-# sheet's first mode (about 5 Hz) unless the gain is far lower. The law does not limit strain:
-# the largest area ratio reaches about 1.9 near the tools (the MPC's limit is 1.4).
+# Tuning: the task is ill-conditioned for a gradient law. The loop matrix
+# J_plant J_model^T Q has eigenvalues spread by a factor of 150-300 for any choice of weights
+# (the rotation of the marker pair is hard to produce). With the distance weighted 10x the
+# line deviations, gain 500 puts the fast mode at gain * dt * lambda_max ~ 2 (near the
+# stability edge) and the slow mode at ~0.7 s; it is achieved in about 370 steps (seeds 1-3:
+# 387, 351, 367) without actions stuck at the speed bound. Much higher gains chatter at the
+# bound; a plant as heavy as the model (density 1000) makes the loop excite the sheet's first
+# mode (about 5 Hz). The law does not limit strain: the largest area ratio reaches about 1.87
+# near the tools (the MPC's limit is 1.4). Details: docs/plugins/jacobian_transpose.md.
 #
 #   softafford run configs/paper/pretension_jt.yaml
 name: pretension_jt
@@ -61,12 +62,12 @@ features:
     markers: [0, 1]
     target_factor: 1.10
     line_deviation: true
-    weights: [40.0]                                   # distance; the deviations get line_weight
+    weights: [10.0]                                   # distance; the deviations get line_weight
     line_weight: 1.0
 
 controller:
   plugin: jacobian_transpose
-  gain: 250.0                                         # 1/s
+  gain: 500.0                                         # 1/s
   max_speed: 0.02                                     # m/s: 2e-4 m per step
   jacobian: static
   max_action_norm: 2.0e-4

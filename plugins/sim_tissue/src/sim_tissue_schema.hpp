@@ -1,19 +1,22 @@
 // Parameters of the `sim_tissue` world plugin.
 //
 // Recommended section for the authors' 2D plant (a 441-node sheet, twice as fine as the
-// 121-node controller model, with its own material so that model and plant differ):
+// 121-node controller model, with its own material so that model and plant differ; see
+// configs/paper/pretension_jt.yaml and docs/plugins/sim_tissue.md):
 //
 //   world:
 //     plugin: sim_tissue
 //     model:
 //       plugin: pd
 //       mesh: {generate: rectangle, size: [0.1, 0.1], spacing: 0.005}
-//       fixed: {box: {min: [-1e-6, -1e-6], max: [0.100001, 1e-6]}}   # bottom edge
+//       fixed: {plane: {point: [0.0, 0.0], normal: [0.0, 1.0], tolerance: 1.0e-6}}
 //       youngs_modulus: 1.2e4
-//       ...                                  # the pd plugin's own keys (time step, damping)
-//     grasp_radius: 0.0051                   # the node under the contact and its two edge
-//                                            # neighbours (setup.md)
-//     noise_sigma: 1e-4                      # m
+//       density: 10.0                 # 0.1 kg in all, as the authors' SOFA plant
+//       dt: 0.002                     # 5 substeps per control period of 0.01 s
+//       step: {solver: newton, iterations: 20, tolerance: 1.0e-9}
+//     damping: 0.1                    # 1/s, mass-proportional
+//     grasp_radius: 0.0051            # the node under the contact and its two edge neighbours
+//     noise_sigma: 1.0e-5             # m
 //     index_mesh: {generate: rectangle, size: [0.1, 0.1], spacing: 0.01}
 #pragma once
 
