@@ -157,12 +157,31 @@ TEST_P(PdJacobian, FixedPointSchemeAgreesWithKrylov) {
   Matrix J_krylov, J_fixed;
   ASSERT_TRUE(model->jacobian(JacobianMode::Step, J_krylov).converged);
   model->mutableSettings().jacobian.solver = SensitivitySolver::FixedPoint;
+  model->clearWarmStart();  // from zero, not from the Krylov solution
   const SolveReport r = model->jacobian(JacobianMode::Step, J_fixed);
+  EXPECT_GT(r.iterations, 10);
   ASSERT_TRUE(r.converged) << r.message;
   EXPECT_EQ(r.method, "fixed-point");
   const double error = maxRelativeColumnError(J_fixed, J_krylov);
   std::printf("[%s] fixed point (%d iterations) vs Krylov: %.3e\n", c.name, r.iterations, error);
   EXPECT_LE(error, 1e-9);
+}
+
+TEST_P(PdJacobian, WarmStartedJacobianEqualsTheColdOne) {
+  const Case c = make();
+  auto model = build(c);
+  ASSERT_TRUE(model->step(c.large_action / 3.0).converged);
+  Matrix J_previous, J_warm, J_cold;
+  ASSERT_TRUE(model->jacobian(JacobianMode::Step, J_previous).converged);
+  ASSERT_TRUE(model->step(c.small_action).converged);  // the state moves on
+  const SolveReport warm = model->jacobian(JacobianMode::Step, J_warm);
+  model->clearWarmStart();
+  const SolveReport cold = model->jacobian(JacobianMode::Step, J_cold);
+  ASSERT_TRUE(warm.converged && cold.converged);
+  std::printf("[%s] warm start: %d PCG iterations (cold %d), difference %.3e\n", c.name,
+              warm.iterations, cold.iterations, maxRelativeColumnError(J_warm, J_cold));
+  EXPECT_LE(warm.iterations, cold.iterations);
+  EXPECT_LE(maxRelativeColumnError(J_warm, J_cold), 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(
