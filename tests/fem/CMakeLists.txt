@@ -17,3 +17,7 @@ gtest_discover_tests(fem_jacobian_tests)
 add_executable(fem_cantilever_tests cantilever_test.cpp)
 target_link_libraries(fem_cantilever_tests PRIVATE softafford_fem_impl GTest::gtest_main)
 gtest_discover_tests(fem_cantilever_tests)
+
+add_executable(fem_model_tests model_test.cpp)
+target_link_libraries(fem_model_tests PRIVATE softafford_fem_impl GTest::gtest_main)
+gtest_discover_tests(fem_model_tests)

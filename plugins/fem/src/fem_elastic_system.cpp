@@ -1,6 +1,5 @@
 #include "fem_elastic_system.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
@@ -138,16 +137,14 @@ Eigen::MatrixXd ElasticSystem::deformationGradient(const Vector& q, int e) const
 }
 
 ElasticEvaluation ElasticSystem::evaluate(const Vector& q, Vector* gradient,
-                                          std::vector<Triplet>* hessian,
-                                          bool project_hessian) const {
-  return dimension_ == 2 ? evaluateDim<2>(q, gradient, hessian, project_hessian)
-                         : evaluateDim<3>(q, gradient, hessian, project_hessian);
+                                          std::vector<Triplet>* hessian) const {
+  return dimension_ == 2 ? evaluateDim<2>(q, gradient, hessian)
+                         : evaluateDim<3>(q, gradient, hessian);
 }
 
 template <int D>
 ElasticEvaluation ElasticSystem::evaluateDim(const Vector& q, Vector* gradient,
-                                             std::vector<Triplet>* hessian,
-                                             bool project_hessian) const {
+                                             std::vector<Triplet>* hessian) const {
   constexpr int N = D + 1;
   constexpr int K = D * N;
   ElasticEvaluation result;
@@ -192,11 +189,6 @@ ElasticEvaluation ElasticSystem::evaluateDim(const Vector& q, Vector* gradient,
           for (int j = 0; j < D; ++j) B(i + D * j, D * a + i) = b(a, j);
       Eigen::Matrix<double, K, K> Ke = V * B.transpose() * response.tangent * B;
       Ke = 0.5 * (Ke + Ke.transpose()).eval();
-      if (project_hessian) {
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, K, K>> eig(Ke);
-        Ke = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
-             eig.eigenvectors().transpose();
-      }
       for (int a = 0; a < N; ++a)
         for (int c = 0; c < N; ++c)
           for (int i = 0; i < D; ++i)
@@ -210,8 +202,8 @@ ElasticEvaluation ElasticSystem::evaluateDim(const Vector& q, Vector* gradient,
 }
 
 template ElasticEvaluation ElasticSystem::evaluateDim<2>(const Vector&, Vector*,
-                                                         std::vector<Triplet>*, bool) const;
+                                                         std::vector<Triplet>*) const;
 template ElasticEvaluation ElasticSystem::evaluateDim<3>(const Vector&, Vector*,
-                                                         std::vector<Triplet>*, bool) const;
+                                                         std::vector<Triplet>*) const;
 
 }  // namespace softafford::fem

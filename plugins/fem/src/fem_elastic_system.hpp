@@ -65,10 +65,8 @@ class ElasticSystem {
   double energyRoundoff() const { return energy_roundoff_; }
 
   /// Energy (and, if not null, the gradient dE/dq of size d*n and the Hessian triplets).
-  /// With `project_hessian`, each element Hessian is projected onto the positive
-  /// semi-definite cone (used only as a Newton fallback, never for Jacobians).
-  ElasticEvaluation evaluate(const Vector& q, Vector* gradient, std::vector<Triplet>* hessian,
-                             bool project_hessian = false) const;
+  ElasticEvaluation evaluate(const Vector& q, Vector* gradient,
+                             std::vector<Triplet>* hessian) const;
 
   /// Deformation gradient of element e at q: d x d (Eigen::MatrixXd).
   Eigen::MatrixXd deformationGradient(const Vector& q, int e) const;
@@ -81,8 +79,8 @@ class ElasticSystem {
 
  private:
   template <int D>
-  ElasticEvaluation evaluateDim(const Vector& q, Vector* gradient, std::vector<Triplet>* hessian,
-                                bool project_hessian) const;
+  ElasticEvaluation evaluateDim(const Vector& q, Vector* gradient,
+                                std::vector<Triplet>* hessian) const;
 
   int dimension_ = 2;
   int node_count_ = 0;

@@ -140,10 +140,10 @@ double FemModel::potential(const Vector& q, const Vector* inertia_target, bool& 
 }
 
 void FemModel::assemble(const Vector& q, const Vector* inertia_target, bool hessian,
-                        bool project_hessian, Assembly& out) const {
+                        Assembly& out) const {
   const int d = mesh_.dimension;
   std::vector<Triplet> triplets;
-  out.elastic = elastic_.evaluate(q, &out.gradient, hessian ? &triplets : nullptr, project_hessian);
+  out.elastic = elastic_.evaluate(q, &out.gradient, hessian ? &triplets : nullptr);
   if (!out.elastic.admissible) {
     out.potential = out.elastic.energy;
     return;
@@ -200,6 +200,21 @@ bool FemModel::factorize(const SparseMatrix& hff) {
   return cholesky_.info() == Eigen::Success;
 }
 
+double FemModel::factorizeForDescent(const SparseMatrix& hff) {
+  if (factorize(hff)) return 0.0;
+  Vector scale = hff.diagonal().cwiseAbs();
+  const double mean = scale.mean();
+  if (!(mean > 0.0)) return -1.0;
+  scale = scale.cwiseMax(1e-3 * mean);
+  SparseMatrix shifted;
+  for (double tau = 1e-8; tau <= 1e4; tau *= 10.0) {
+    shifted = hff;
+    for (Index i = 0; i < shifted.rows(); ++i) shifted.coeffRef(i, i) += tau * scale(i);
+    if (factorize(shifted)) return tau;
+  }
+  return -1.0;
+}
+
 bool FemModel::inertiaFor(JacobianMode mode) const {
   return mode == JacobianMode::Step && settings_.mode == StepMode::Dynamic;
 }
@@ -208,7 +223,7 @@ SolveReport FemModel::linearise(bool inertia, Assembly& assembly) {
   SolveReport report;
   report.iterations = 1;
   const Vector target = q_;  // only H matters here: the inertia term's Hessian is M/h^2
-  assemble(q_, inertia ? &target : nullptr, true, false, assembly);
+  assemble(q_, inertia ? &target : nullptr, true, assembly);
   if (!assembly.elastic.admissible)
     throw RuntimeFault("fem: the current state is inadmissible (element " +
                        std::to_string(assembly.elastic.bad_element) + " is inverted); no Jacobian");

@@ -92,11 +92,14 @@ class FemModel : public DeformationModel {
     SparseMatrix hff, hfc;  // Hessian blocks: free x free, free x (d*l contact DoFs)
   };
   // `inertia_target` is y = q_k + h v_k for a dynamic step, null for statics.
-  void assemble(const Vector& q, const Vector* inertia_target, bool hessian, bool project_hessian,
-                Assembly& out) const;
+  void assemble(const Vector& q, const Vector* inertia_target, bool hessian, Assembly& out) const;
   double potential(const Vector& q, const Vector* inertia_target, bool& admissible) const;
   // CHOLMOD factorisation of hff; false if it is not positive definite.
   bool factorize(const SparseMatrix& hff);
+  // For Newton directions: factorises hff, or hff + tau |diag(hff)| with the smallest tau in
+  // 1e-8, 1e-7, ... that is positive definite (a descent direction close to Newton's).
+  // Returns tau (0: exact) or -1 if even large shifts fail.
+  double factorizeForDescent(const SparseMatrix& hff);
   // Solves H_ff X = B with the factorisation made by linearise() (CHOLMOD or sparse LU).
   Matrix solveFree(const Matrix& B);
   // Newton iterations on the free DoFs of q (Dirichlet values already in q).

@@ -53,9 +53,11 @@ SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double for
         elastic_.nodalMass().norm() * std::sqrt(mesh_.dimension) / (settings_.dt * settings_.dt);
   const double roundoff_floor =
       elastic_.roundoffForce() + elastic_.positionRoundoff() * inertia_stiffness;
-  Assembly assembly, projected;
+  Assembly assembly, probe;
+  double best = std::numeric_limits<double>::infinity();
+  int without_progress = 0;
   for (int iteration = 0;; ++iteration) {
-    assemble(q, inertia_target, true, false, assembly);
+    assemble(q, inertia_target, true, assembly);
     if (!assembly.elastic.admissible)
       return failure("fem: Newton reached an inadmissible state", iteration,
                      std::numeric_limits<double>::infinity());
@@ -77,15 +79,20 @@ SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double for
               << settings.tolerance << ")";
       return failure(message.str(), iteration, norm / scale);
     }
-    bool factorized = factorize(assembly.hff);
-    if (!factorized) {  // indefinite tangent: descend along the projected (PSD) Hessian
-      assemble(q, inertia_target, true, true, projected);
-      factorized = factorize(projected.hff);
+    // Stalled: no 10% improvement of the best residual for 8 iterations.
+    if (norm < 0.9 * best) {
+      best = norm;
+      without_progress = 0;
+    } else if (++without_progress >= 8) {
+      std::ostringstream message;
+      message << "fem: Newton stalled at relative residual " << norm / scale << " (tolerance "
+              << settings.tolerance << ")";
+      return failure(message.str(), iteration, norm / scale);
     }
-    if (!factorized)
+    if (factorizeForDescent(assembly.hff) < 0.0)
       return failure(
-          "fem: the tangent stiffness is singular even after projection (does the "
-          "problem have enough fixed or contact nodes?)",
+          "fem: the tangent stiffness is singular (does the problem have enough fixed or "
+          "contact nodes?)",
           iteration, norm / scale);
     const Vector direction = -cholesky_.solve(r);
     const double slope = r.dot(direction);
@@ -98,8 +105,14 @@ SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double for
       addTo(trial, free_dofs_, direction, alpha);
       bool admissible = false;
       const double value = potential(trial, inertia_target, admissible);
-      accepted = admissible && (!settings.line_search ||
-                                value <= assembly.potential + 1e-4 * alpha * slope + noise);
+      if (!admissible) continue;
+      if (!settings.line_search || value <= assembly.potential + 1e-4 * alpha * slope) {
+        accepted = true;
+      } else if (value <= assembly.potential + noise) {
+        // The energy change is below its round-off: judge the step by the residual instead.
+        assemble(trial, inertia_target, false, probe);
+        accepted = restrictTo(probe.gradient, free_dofs_).norm() < norm;
+      }
     }
     if (!accepted)
       return failure("fem: the line search found no decrease of the potential", iteration,
@@ -110,7 +123,7 @@ SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double for
 
 SolveReport FemModel::increment(Vector& q, const Vector* inertia_target, const Vector& increment) {
   Assembly assembly;
-  assemble(q, inertia_target, true, false, assembly);
+  assemble(q, inertia_target, true, assembly);
   if (!assembly.elastic.admissible)
     return failure("fem: the starting state is inadmissible (element " +
                        std::to_string(assembly.elastic.bad_element) + " inverted)",
@@ -124,14 +137,8 @@ SolveReport FemModel::increment(Vector& q, const Vector* inertia_target, const V
   for (size_t j = 0; j < contacts_.size(); ++j)
     guess.segment(d * contacts_[j], d) += increment.segment(d * j, d);
   // Linear predictor: the Newton step of the linearised problem with the contacts moved.
-  bool factorized = factorize(assembly.hff);
-  if (!factorized) {
-    Assembly projected;
-    assemble(q, inertia_target, true, true, projected);
-    factorized = factorize(projected.hff);
-  }
   bool admissible = false;
-  if (factorized && !free_dofs_.empty()) {
+  if (!free_dofs_.empty() && factorizeForDescent(assembly.hff) >= 0.0) {
     Vector predicted = guess;
     addTo(predicted, free_dofs_, cholesky_.solve(Vector(r + coupling)), -1.0);
     potential(predicted, inertia_target, admissible);
@@ -156,6 +163,11 @@ SolveReport FemModel::solve(bool inertia, const Vector& action) {
                        " entries (" + std::to_string(contactCount()) + " contacts x " +
                        std::to_string(d) + "), got " + std::to_string(action.size()));
   if (!action.allFinite()) throw RuntimeFault("fem: the action contains NaN or Inf");
+  if (!inertia && settings_.fixed.empty() && contacts_.empty())
+    return failure(
+        "fem: quasi-static solve of a body without fixed or contact nodes: the stiffness is "
+        "singular (rigid-body motions are free); the state is unchanged",
+        0, std::numeric_limits<double>::infinity());
   const double h = settings_.dt;
   const Vector y = q_ + h * v_;
   Vector start = q_;
