@@ -60,8 +60,17 @@ int commandCheckModel(int argc, char** argv) {
                         report.statics.jacobian_fd_max_rel_error <= kJacobianTolerance &&
                         report.step.vjp_rel_error <= kVjpTolerance &&
                         report.statics.vjp_rel_error <= kVjpTolerance;
-    std::printf("check-model: %s (outputs in %s)\n", passed ? "passed" : "FAILED", dir.c_str());
-    return passed ? 0 : 1;
+    const bool forward_converged = report.step.forward_converged_in_fd &&
+                                   report.statics.forward_converged_in_fd;
+    if (!forward_converged) {
+      std::printf(
+          "check-model: a forward solve did not converge during finite differences, so the\n"
+          "  FD reference is not the converged map that jacobian() differentiates; rerun with\n"
+          "  a converging solver, e.g. --set 'model.step={solver: newton, tolerance: 1.0e-12}'\n");
+    }
+    std::printf("check-model: %s (outputs in %s)\n",
+                passed && forward_converged ? "passed" : "FAILED", dir.c_str());
+    return passed && forward_converged ? 0 : 1;
   });
 }
 

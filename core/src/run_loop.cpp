@@ -267,7 +267,7 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
         result.final_total_strain = total_strain;
       }
       if (frames_every > 0 && p.world && step % frames_every == 0)
-        p.world->writeFrame(frames_dir, step, t, target_markers);
+        p.world->writeFrame(frames_dir, step + 1, t + p.dt, target_markers);  // state after the step
       timings.record(kWorld, msSince(t0));
 
       // Log.
