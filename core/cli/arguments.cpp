@@ -41,6 +41,8 @@ Arguments parseArguments(int argc, char** argv, int first,
       args.out_dir = takeValue();
     } else if (name == "--against") {
       args.against = takeValue();
+    } else if (name == "--displacement") {
+      args.displacement = takeValue();
     } else if (name == "--json") {
       args.json = true;
     } else if (name == "--realtime") {
