@@ -20,10 +20,11 @@ build: configure
 
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 600
-	./scripts/test-sanitizers
 
+# The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (preset `asan`). Not
+# part of `make test`: a second full build does not fit CI's 30-minute budget on 2 cores.
 test-asan: deps
-	SOFTAFFORD_SANITIZERS=1 ./scripts/test-sanitizers
+	./scripts/test-sanitizers
 
 demo: build
 	$(BUILD_DIR)/bin/softafford run $(DEMO_CONFIG) --out runs/demo; \
