@@ -37,6 +37,17 @@ const std::string& configArgument(const Arguments& args) {
   return args.positional[0];
 }
 
+/// Everything `run` and `validate` check: the file, overrides, every plugin built and wired.
+std::unique_ptr<core::Pipeline> loadPipeline(const Arguments& args, core::PluginRegistry& registry) {
+  core::PipelineConfig config = core::loadPipelineConfig(configArgument(args), args.overrides,
+                                                         registry);
+  return core::buildPipeline(std::move(config), registry);
+}
+
+std::vector<std::string> searchPath(const Arguments& args) {
+  return core::PluginRegistry::defaultSearchPath(args.plugin_paths);
+}
+
 }  // namespace
 
 int commandRun(int argc, char** argv) {
@@ -44,12 +55,9 @@ int commandRun(int argc, char** argv) {
     const Arguments args = parseArguments(
         argc, argv, 2, {"--out", "--set", "--plugin-path", "--realtime", "--verbose"});
     if (args.help) return std::fputs(kRunHelp, stdout), 0;
-    const std::string& file = configArgument(args);
     core::RunLogger logger(args.verbose);
-    core::PluginRegistry registry(core::PluginRegistry::defaultSearchPath(args.plugin_paths),
-                                  logger);
-    core::PipelineConfig config = core::loadPipelineConfig(file, args.overrides, registry);
-    auto pipeline = core::buildPipeline(std::move(config), registry);
+    core::PluginRegistry registry(searchPath(args), logger);
+    auto pipeline = loadPipeline(args, registry);
 
     core::RunOptions options;
     options.out_dir = args.out_dir ? *args.out_dir : core::freshRunDirectory(pipeline->name);
@@ -79,12 +87,10 @@ int commandValidate(int argc, char** argv) {
   return guarded(kValidateHelp, [&] {
     const Arguments args = parseArguments(argc, argv, 2, {"--set", "--plugin-path", "--verbose"});
     if (args.help) return std::fputs(kValidateHelp, stdout), 0;
-    const std::string& file = configArgument(args);
     core::RunLogger logger(args.verbose);
-    core::PluginRegistry registry(core::PluginRegistry::defaultSearchPath(args.plugin_paths),
-                                  logger);
-    core::PipelineConfig config = core::loadPipelineConfig(file, args.overrides, registry);
-    auto pipeline = core::buildPipeline(std::move(config), registry);
+    core::PluginRegistry registry(searchPath(args), logger);
+    auto pipeline = loadPipeline(args, registry);
+    const std::string& file = configArgument(args);
     std::printf("%s: valid (%d contacts, %d markers, %d feature components, dimension %d)\n",
                 file.c_str(), pipeline->contactCount(), pipeline->markerCount(),
                 pipeline->features.size(), pipeline->dimension);

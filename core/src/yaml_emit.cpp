@@ -9,17 +9,6 @@
 namespace softafford::core {
 namespace {
 
-/// The shortest text that reads back exactly, with a '.' or exponent kept so it stays a real.
-std::string realText(double x) {
-  if (std::isnan(x)) return ".nan";
-  if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);  // shortest exact
-  std::string text(buffer, result.ptr);
-  if (text.find_first_of(".eE") == std::string::npos) text += ".0";
-  return text;
-}
-
 bool isPlainSafeChar(char c, bool first) {
   const auto u = static_cast<unsigned char>(c);
   if (std::isalnum(u) || c == '_' || c == '.' || c == '/') return true;
@@ -88,7 +77,7 @@ std::string inlineText(const Value& v) {
     case Value::Type::Int:
       return std::to_string(v.asInt());
     case Value::Type::Real:
-      return realText(v.asReal());
+      return Value::formatReal(v.asReal());
     case Value::Type::String:
       return stringText(v.asString());
     case Value::Type::Map:

@@ -9,9 +9,7 @@
 namespace softafford {
 namespace {
 
-/// The shortest rendering that reads back as exactly `x`; keeps a '.' (or exponent)
-/// so that a real never looks like an integer.
-std::string formatReal(double x) {
+std::string formatRealText(double x) {
   if (std::isnan(x)) return ".nan";
   if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
   char buffer[64];
@@ -75,7 +73,7 @@ std::string describeLimited(const Value& v, std::size_t limit) {
     case Value::Type::Int:
       return std::to_string(v.asInt());
     case Value::Type::Real:
-      return formatReal(v.asReal());
+      return formatRealText(v.asReal());
     case Value::Type::String: {
       std::string s = quoted(v.asString());
       if (s.size() > limit + 2) {
@@ -333,5 +331,7 @@ ConfigError Value::errorAt(const std::string& key, const std::string& message,
   }
   return ConfigError(Diagnostic{location_, childPath(path_, key), plugin, message});
 }
+
+std::string Value::formatReal(double x) { return formatRealText(x); }
 
 }  // namespace softafford

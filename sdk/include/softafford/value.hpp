@@ -42,6 +42,9 @@ class Value {
   bool isList() const { return type_ == Type::List; }
   bool isMap() const { return type_ == Type::Map; }
   static const char* typeName(Type t);  ///< "null", "bool", "integer", "real", ...
+  /// The shortest text that reads back as exactly `x`, with a '.' or exponent kept so that
+  /// a real never looks like an integer (".nan", ".inf" and "-.inf" for non-finite values).
+  static std::string formatReal(double x);
   /// A short rendering for messages, e.g. `"abc"`, `3`, `[1, 2]`, `{...}`.
   std::string describe() const;
 
