@@ -36,3 +36,13 @@ target_link_libraries(fem_liver_mesh_tests PRIVATE softafford_fem_impl GTest::gt
 target_compile_definitions(fem_liver_mesh_tests PRIVATE
                            SOFTAFFORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(fem_liver_mesh_tests)
+
+# PD vs FEM on the liver (needs the pd plugin's implementation library).
+if(TARGET softafford_pd_impl)
+  add_executable(fem_pd_comparison_tests pd_comparison_test.cpp)
+  target_link_libraries(fem_pd_comparison_tests PRIVATE softafford_fem_impl softafford_pd_impl
+                        softafford_core GTest::gtest_main)
+  target_compile_definitions(fem_pd_comparison_tests PRIVATE
+                             SOFTAFFORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(fem_pd_comparison_tests DISCOVERY_TIMEOUT 60)
+endif()
