@@ -46,3 +46,11 @@ if(TARGET softafford_pd_impl)
                              SOFTAFFORD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(fem_pd_comparison_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The plugin through the core's loader and YAML.
+add_executable(fem_plugin_tests plugin_test.cpp)
+target_link_libraries(fem_plugin_tests PRIVATE softafford_core GTest::gtest_main)
+target_compile_definitions(fem_plugin_tests PRIVATE
+                           FEM_PLUGIN_DIR="$<TARGET_FILE_DIR:softafford_plugin_fem>")
+add_dependencies(fem_plugin_tests softafford_plugin_fem)
+gtest_discover_tests(fem_plugin_tests)
