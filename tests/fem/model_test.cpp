@@ -194,6 +194,7 @@ TEST(FemModel, CompressionPastBucklingStillSolvesAndUsesAnExactJacobian) {
   // (lateral deflection ~15 mm at the end); the Jacobian is exact at the buckled equilibrium.
   FemSettings s = sheetSettings();
   s.elastic.law = MaterialLaw::NeoHookean;
+  s.elastic.plane = PlaneMode::Stress;
   const Mesh mesh = testing::rectangle(0.2, 0.01, 20, 1);
   s.fixed = {0, 21};
   FemModel model(mesh, s);

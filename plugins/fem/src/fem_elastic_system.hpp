@@ -26,7 +26,7 @@ struct ElasticParameters {
   double poisson_ratio = 0.4;
   double density = 1000.0;  ///< kg/m^3
   double thickness = 1.0;   ///< m, planar triangles only
-  PlaneMode plane = PlaneMode::Stress;
+  PlaneMode plane = PlaneMode::Strain;
 };
 
 /// Result of one evaluation of the elastic energy.

@@ -60,8 +60,10 @@ std::shared_ptr<const ParameterSchema> femSchema() {
         .greaterThan(0)
         .doc("planar triangles: out-of-plane thickness (element volume = area * thickness)");
     s->choice("plane", {"strain", "stress"})
-        .defaultValue("stress")
-        .doc("planar triangles: plane strain (F33 = 1) or plane stress (P33 = 0)");
+        .defaultValue("strain")
+        .doc(
+            "planar triangles: plane strain (F33 = 1; the pd plugin's 2D Lame parameters) or "
+            "plane stress (P33 = 0, out-of-plane stretch solved per element)");
     s->real("dt").unit("s").greaterThan(0).optional().doc(
         "time step of step(); default: the pipeline's control period");
     s->choice("mode", {"dynamic", "quasi_static"})
