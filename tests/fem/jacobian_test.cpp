@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "fem_model.hpp"
@@ -89,10 +90,12 @@ TEST_P(ModelJacobian, StepModeMatchesFiniteDifferencesFromRestAndInMotion) {
   FemModel& model = *make_ptr_;
   auto result = checkModelJacobian(model, action(), JacobianMode::Step, options());
   EXPECT_LT(result.max_relative_error, kTolerance) << result.describe();
+  std::printf("%s step, from rest: %s\n", GetParam().name, result.describe().c_str());
   // Again from the moving state reached (v != 0, stressed).
   model.step(action());
   result = checkModelJacobian(model, 0.5 * action(), JacobianMode::Step, options());
   EXPECT_LT(result.max_relative_error, kTolerance) << result.describe();
+  std::printf("%s step, moving: %s\n", GetParam().name, result.describe().c_str());
   EXPECT_GT(model.velocities().norm(), 0.0);
 }
 
@@ -100,6 +103,7 @@ TEST_P(ModelJacobian, StaticModeMatchesFiniteDifferences) {
   FemModel& model = *make_ptr_;
   auto result = checkModelJacobian(model, action(), JacobianMode::Static, options());
   EXPECT_LT(result.max_relative_error, kTolerance) << result.describe();
+  std::printf("%s static: %s\n", GetParam().name, result.describe().c_str());
   result = checkModelJacobian(model, -0.5 * action(), JacobianMode::Static, options());
   EXPECT_LT(result.max_relative_error, kTolerance) << result.describe();
 }
