@@ -33,7 +33,9 @@ std::string mergeJsonObjects(const std::string& base, const std::string& extra) 
   const auto extra_begin = extra.find('{'), extra_end = extra.rfind('}');
   const std::string members = extra.substr(extra_begin + 1, extra_end - extra_begin - 1);
   if (members.find_first_not_of(" \n") == std::string::npos) return base;
-  return base.substr(0, base_end) + "," + members + "}";
+  std::string head = base.substr(0, base_end);
+  while (!head.empty() && (head.back() == '\n' || head.back() == ' ')) head.pop_back();
+  return head + "," + members + "}";
 }
 
 /// Tolerances of the pass/fail verdict (the issue's: 1e-5 for J, 1e-8 for the VJP).

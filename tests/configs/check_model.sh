@@ -10,7 +10,8 @@ trap 'rm -rf "$out"' EXIT
 # iterations (the authors' setting), so the check converges it (every model here is `pd`).
 "$cli" check-model "$config" --out "$out" \
   --set 'model.step={solver: newton, iterations: 200, tolerance: 1.0e-12}' \
-  --set 'model.static={solver: newton, iterations: 200, tolerance: 1.0e-12}' || { echo "check-model failed on $config" >&2; exit 1; }
+  --set 'model.static={solver: newton, iterations: 200, tolerance: 1.0e-12}' \
+  --set 'model.jacobian={solver: krylov, tolerance: 1.0e-12, max_iterations: 2000}' || { echo "check-model failed on $config" >&2; exit 1; }
 for key in jacobian_fd_max_rel_error vjp_rel_error solver_iterations timing_ms nodes elements; do
   grep "\"$key\"" "$out/check.json" >/dev/null || { echo "check.json lacks $key" >&2; exit 1; }
 done

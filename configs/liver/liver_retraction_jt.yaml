@@ -1,0 +1,47 @@
+# Liver retraction (paper Fig. 9): a tetrahedral liver with its base fixed, one tool node
+# pushed, a control point brought to [-0.04, 0.06, 0.01] m from where it starts.
+# Mesh: configs/meshes/liver.msh, made by scripts/make-liver-mesh (1309 nodes, 5760 tets,
+# 0.376 x 0.245 x 0.176 m). Check the model against FEM on it (paper Fig. 6a):
+#   softafford check-model configs/liver/liver_retraction_jt.yaml --against fem
+name: liver_retraction_jt
+seed: 1
+dt: 0.01
+max_steps: 1500
+
+stop:
+  feature_error_below: [5.0e-4]     # each coordinate of the control point within 0.5 mm
+  hold_steps: 3
+
+model:
+  plugin: pd
+  mesh: {file: ../meshes/liver.msh}
+  fixed: {box: {min: [-1.0, -1.0, -1.0], max: [1.0, 1.0, 0.005]}}   # the flat base, z <= 5 mm
+  youngs_modulus: 3000.0            # Pa, the SOFA liver scene's value
+  poisson_ratio: 0.3
+  density: 1000.0
+
+world:                              # the "real" liver: same mesh, stiffer material
+  plugin: sim_tissue
+  dynamics: quasi_static
+  grasp_radius: 0.001               # the tool holds the single node under it
+  model:
+    plugin: pd
+    mesh: {file: ../meshes/liver.msh}
+    fixed: {box: {min: [-1.0, -1.0, -1.0], max: [1.0, 1.0, 0.005]}}
+    youngs_modulus: 3600.0
+    poisson_ratio: 0.35
+    density: 1000.0
+
+contacts: [1290]                    # superior-anterior surface of the right lobe
+markers: [1306]                     # the control point, 2.3 cm from the tool
+
+features:
+  - plugin: multi_point
+    offsets: [-0.04, 0.06, 0.01]    # m, target displacement of the control point
+
+controller:
+  plugin: jacobian_transpose
+  gain: 300.0                       # 1/s
+  max_speed: 0.1                    # m/s
+  jacobian: static
+  max_action_norm: 1.0e-3           # m per step
