@@ -8,10 +8,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
-# Release is -O2 (as RelWithDebInfo, without the debug info that slows CI's build).
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags")
 # ccache, where installed, makes rebuilds cheap; nothing depends on it.
 find_program(SOFTAFFORD_CCACHE ccache)
 if(SOFTAFFORD_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
