@@ -65,10 +65,15 @@ std::vector<std::string> PluginRegistry::defaultSearchPath(
     for (const auto& dir : splitPath(env)) path.push_back(dir);
   const std::string own = executablePluginDir();
   if (!own.empty()) path.push_back(own);
-  // Drop repeats, keeping the first occurrence (order matters).
+  // Absolute, normalised paths (relative entries are taken from the current directory as
+  // given, never implicitly); repeats dropped, keeping the first occurrence (order matters).
   std::vector<std::string> unique;
-  for (const auto& dir : path)
+  for (const auto& entry : path) {
+    std::error_code ec;
+    fs::path absolute = fs::weakly_canonical(fs::absolute(entry, ec), ec);
+    const std::string dir = ec ? entry : absolute.string();
     if (std::find(unique.begin(), unique.end(), dir) == unique.end()) unique.push_back(dir);
+  }
   return unique;
 }
 

@@ -2,6 +2,7 @@
 // path is deterministic.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "cli_runner.hpp"
@@ -151,6 +152,20 @@ TEST(Cli, PluginsListsKindsAndRefusesBrokenOnesClearly) {
   EXPECT_EQ(described.status, 0);
   EXPECT_NE(described.out.find("gain"), std::string::npos);
   EXPECT_NE(described.out.find("default 0.5"), std::string::npos) << described.out;
+}
+
+}  // namespace
+}  // namespace softafford
+
+namespace softafford {
+namespace {
+
+TEST(Registry, RelativeAndAbsoluteSpellingsOfOneDirectoryAreOneEntry) {
+  const std::string dir = core::PluginRegistry::executablePluginDir();
+  const std::string relative = std::filesystem::relative(dir).string();
+  const auto path = core::PluginRegistry::defaultSearchPath({relative, dir + "/."});
+  EXPECT_EQ(std::count(path.begin(), path.end(), dir), 1) << relative;
+  EXPECT_EQ(path.size(), 1u + (std::getenv("SOFTAFFORD_PLUGIN_PATH") ? 1u : 0u));
 }
 
 }  // namespace
