@@ -16,15 +16,15 @@ class UsageError : public std::runtime_error {
 
 struct Arguments {
   std::vector<std::string> positional;
-  std::vector<std::string> plugin_paths;  ///< --plugin-path DIR (repeatable)
-  std::vector<std::string> overrides;     ///< --set a.b=VALUE (repeatable)
-  std::optional<std::string> out_dir;     ///< --out DIR
-  std::optional<std::string> against;     ///< --against PLUGIN (check-model)
+  std::vector<std::string> plugin_paths;    ///< --plugin-path DIR (repeatable)
+  std::vector<std::string> overrides;       ///< --set a.b=VALUE (repeatable)
+  std::optional<std::string> out_dir;       ///< --out DIR
+  std::optional<std::string> against;       ///< --against PLUGIN (check-model)
   std::optional<std::string> displacement;  ///< --displacement X,Y[,Z] (check-model), m
-  bool json = false;                      ///< --json
-  bool realtime = false;                  ///< --realtime
-  bool verbose = false;                   ///< --verbose
-  bool help = false;                      ///< --help / -h
+  bool json = false;                        ///< --json
+  bool realtime = false;                    ///< --realtime
+  bool verbose = false;                     ///< --verbose
+  bool help = false;                        ///< --help / -h
 };
 
 /// Parses argv[first..]. `allowed` lists the options the subcommand accepts (e.g.

@@ -46,9 +46,9 @@ constexpr double kVjpTolerance = 1e-8;
 
 int commandCheckModel(int argc, char** argv) {
   return guarded(kHelp, [&]() -> int {
-    const Arguments args =
-        parseArguments(argc, argv, 2, {"--out", "--set", "--plugin-path", "--verbose", "--against",
-                                       "--displacement"});
+    const Arguments args = parseArguments(
+        argc, argv, 2,
+        {"--out", "--set", "--plugin-path", "--verbose", "--against", "--displacement"});
     if (args.help) return std::fputs(kHelp, stdout), 0;
     if (args.positional.size() != 1) throw UsageError("expected one CONFIG");
     core::RunLogger logger(args.verbose);
@@ -87,8 +87,8 @@ int commandCheckModel(int argc, char** argv) {
                         report.statics.jacobian_fd_max_rel_error <= kJacobianTolerance &&
                         report.step.vjp_rel_error <= kVjpTolerance &&
                         report.statics.vjp_rel_error <= kVjpTolerance;
-    const bool forward_converged = report.step.forward_converged_in_fd &&
-                                   report.statics.forward_converged_in_fd;
+    const bool forward_converged =
+        report.step.forward_converged_in_fd && report.statics.forward_converged_in_fd;
     if (!forward_converged) {
       std::printf(
           "check-model: a forward solve did not converge during finite differences, so the\n"
@@ -97,7 +97,8 @@ int commandCheckModel(int argc, char** argv) {
     }
     std::printf("check-model: %s (outputs in %s)\n",
                 passed && forward_converged ? "passed" : "FAILED", dir.c_str());
-    if (!against_converged) std::printf("check-model: a solve of the comparison did not converge\n");
+    if (!against_converged)
+      std::printf("check-model: a solve of the comparison did not converge\n");
     return passed && forward_converged && against_converged ? 0 : 1;
   });
 }

@@ -77,9 +77,8 @@ void describePlugin(core::PluginRegistry& registry, const std::string& name, boo
     std::printf("%s\n", out.str().c_str());
     return;
   }
-  std::printf("%s %s (%s plugin, SDK %s)\n  %s\n  file: %s\nparameters:\n", name.c_str(),
-              d.version, pluginKindName(library->kind()), d.sdk_version, d.doc,
-              library->path().c_str());
+  std::printf("%s %s (%s plugin, SDK %s)\n  %s\n  file: %s\nparameters:\n", name.c_str(), d.version,
+              pluginKindName(library->kind()), d.sdk_version, d.doc, library->path().c_str());
   printSchema(library->schema(), "  ");
 }
 

@@ -17,7 +17,8 @@ constexpr const char* kRunHelp =
     "usage: softafford run CONFIG [options]\n"
     "  --out DIR            output directory (default: a fresh runs/<name>-<time>)\n"
     "  --set KEY=VALUE      override a value; KEY is a dotted path (features[0].factor),\n"
-    "                       VALUE is YAML: --set contacts=[77,118] --set controller.plugin=adaptive\n"
+    "                       VALUE is YAML: --set contacts=[77,118] --set "
+    "controller.plugin=adaptive\n"
     "  --plugin-path DIR    search DIR for plugins first (repeatable)\n"
     "  --realtime           pace the loop by the wall clock and count deadline overruns\n"
     "  --verbose            print informational messages too\n"
@@ -29,7 +30,9 @@ constexpr const char* kValidateHelp =
     "Checks everything `run` checks (YAML, every key and value, every plugin, contacts,\n"
     "markers) without running. Exit status 0 if valid, 2 otherwise.\n";
 
-void onSignal(int) { core::requestStop(); }
+void onSignal(int) {
+  core::requestStop();
+}
 
 const std::string& configArgument(const Arguments& args) {
   if (args.positional.size() != 1)
@@ -38,9 +41,10 @@ const std::string& configArgument(const Arguments& args) {
 }
 
 /// Everything `run` and `validate` check: the file, overrides, every plugin built and wired.
-std::unique_ptr<core::Pipeline> loadPipeline(const Arguments& args, core::PluginRegistry& registry) {
-  core::PipelineConfig config = core::loadPipelineConfig(configArgument(args), args.overrides,
-                                                         registry);
+std::unique_ptr<core::Pipeline> loadPipeline(const Arguments& args,
+                                             core::PluginRegistry& registry) {
+  core::PipelineConfig config =
+      core::loadPipelineConfig(configArgument(args), args.overrides, registry);
   return core::buildPipeline(std::move(config), registry);
 }
 

@@ -44,8 +44,7 @@ Value referenceSection(core::PluginRegistry& registry, const Value& model_sectio
     if (key != "plugin" && library->schema().find(key)) section.set(key, value);
   section.assignPaths("against");
   std::vector<Diagnostic> problems;
-  registry.validateSection(section, PluginKind::DeformationModel, problems, {},
-                           &core::coreKeysFor);
+  registry.validateSection(section, PluginKind::DeformationModel, problems, {}, &core::coreKeysFor);
   if (!problems.empty()) throw ConfigError(problems);
   return section;
 }
@@ -73,8 +72,7 @@ bool compareAgainst(core::PluginRegistry& registry, const Value& model_section,
   json.key("displacement_m").beginArray();
   for (int k = 0; k < d; ++k) json.value(per_contact[k]);
   json.endArray();
-  json.field("normalised_by",
-             "mean squared reference displacement over the non-fixed nodes (m^2)");
+  json.field("normalised_by", "mean squared reference displacement over the non-fixed nodes (m^2)");
   json.field("normaliser_m2", c.normaliser);
   json.field("nmse_mean", c.nmse_mean).field("nmse_max", c.nmse_max);
   json.field("nmse_max_node", c.nmse_max_node).field("relative_l2", c.relative_l2);
@@ -83,10 +81,11 @@ bool compareAgainst(core::PluginRegistry& registry, const Value& model_section,
   json.field("model_converged", c.model_report.converged);
   json.field("reference_converged", c.reference_report.converged);
   json.endObject();
-  std::printf("against %s: nmse_mean %.4g, nmse_max %.4g (node %d), max |u| %.4g m (model) vs "
-              "%.4g m (%s)\n",
-              reference_plugin.c_str(), c.nmse_mean, c.nmse_max, c.nmse_max_node,
-              c.max_displacement_model, c.max_displacement_reference, reference_plugin.c_str());
+  std::printf(
+      "against %s: nmse_mean %.4g, nmse_max %.4g (node %d), max |u| %.4g m (model) vs "
+      "%.4g m (%s)\n",
+      reference_plugin.c_str(), c.nmse_mean, c.nmse_max, c.nmse_max_node, c.max_displacement_model,
+      c.max_displacement_reference, reference_plugin.c_str());
   return c.converged();
 }
 

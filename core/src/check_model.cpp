@@ -193,8 +193,7 @@ std::string checkModelJson(const CheckModelReport& report) {
   w.field("step", report.step.jacobian_fd_max_rel_error);
   w.field("static", report.statics.jacobian_fd_max_rel_error);
   w.endObject();
-  w.field("vjp_rel_error",
-          std::max(report.step.vjp_rel_error, report.statics.vjp_rel_error));
+  w.field("vjp_rel_error", std::max(report.step.vjp_rel_error, report.statics.vjp_rel_error));
   w.key("solver_iterations").beginObject();
   w.field("step", report.step.forward.iterations);
   w.field("solve_static", report.statics.forward.iterations);

@@ -9,11 +9,21 @@ std::string JsonWriter::escape(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (c < 0x20) {
           char buf[8];
@@ -61,7 +71,9 @@ JsonWriter& JsonWriter::beginArray() {
   return *this;
 }
 
-JsonWriter& JsonWriter::endArray() { return endObject(), out_.back() = ']', *this; }
+JsonWriter& JsonWriter::endArray() {
+  return endObject(), out_.back() = ']', *this;
+}
 
 JsonWriter& JsonWriter::key(const std::string& k) {
   separator();

@@ -8,7 +8,7 @@ namespace {
 /// Rest positions of a PointRefs list: node indices and embedded positions of the model's
 /// mesh, or (without a model) world reference nodes and literal positions.
 struct ResolvedPoints {
-  Vector rest;                        // d*count
+  Vector rest;                          // d*count
   std::vector<EmbeddedPoint> embedded;  // model embedding (with a model)
 };
 
@@ -70,8 +70,8 @@ ControlLimits readLimits(const Value& controller) {
     limit.min = strain->getReal("min");
     limit.max = strain->getReal("max");
     if (limit.min >= limit.max)
-      throw strain->error("expected min < max, got min " + std::to_string(limit.min) +
-                              " and max " + std::to_string(limit.max),
+      throw strain->error("expected min < max, got min " + std::to_string(limit.min) + " and max " +
+                              std::to_string(limit.max),
                           "pipeline");
     limits.strain = limit;
   }
@@ -176,14 +176,16 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
       }
       for (int k : binding.contacts) {
         if (k >= p.contactCount())
-          throw sections[a].errorAt("contacts", "contact " + std::to_string(k) +
-                                                    " does not exist (the pipeline has " +
-                                                    std::to_string(p.contactCount()) + ")",
+          throw sections[a].errorAt("contacts",
+                                    "contact " + std::to_string(k) +
+                                        " does not exist (the pipeline has " +
+                                        std::to_string(p.contactCount()) + ")",
                                     binding.name);
         if (owner[k] >= 0)
-          throw sections[a].errorAt("contacts", "contact " + std::to_string(k) +
-                                                    " is already driven by actuator " +
-                                                    std::to_string(owner[k]),
+          throw sections[a].errorAt("contacts",
+                                    "contact " + std::to_string(k) +
+                                        " is already driven by actuator " +
+                                        std::to_string(owner[k]),
                                     binding.name);
         owner[k] = static_cast<int>(a);
       }
@@ -226,8 +228,8 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
     p.affordance = registry.create<AffordanceMetric>(metric, PluginKind::AffordanceMetric);
     note("affordance", metric);
     if (!p.model)
-      throw root.at("affordance").error("the affordance stage needs a `model:` section",
-                                        "pipeline");
+      throw root.at("affordance")
+          .error("the affordance stage needs a `model:` section", "pipeline");
   }
   return pipeline;
 }

@@ -34,9 +34,9 @@ struct Pipeline {
   std::shared_ptr<AffordanceMetric> affordance;  ///< optional
   FeatureStack features;
 
-  NodeList contact_nodes;     ///< model nodes of the contacts (empty without a model)
-  Vector contact_rest;        ///< d*l rest positions of the contacts, m
-  Vector marker_rest;         ///< d*e rest positions of the markers, m
+  NodeList contact_nodes;  ///< model nodes of the contacts (empty without a model)
+  Vector contact_rest;     ///< d*l rest positions of the contacts, m
+  Vector marker_rest;      ///< d*e rest positions of the markers, m
   ControlLimits limits;
   double sensor_timeout = 0.5;
   /// section key -> plugin name (for summary.json)

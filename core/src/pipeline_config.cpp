@@ -9,11 +9,15 @@ namespace softafford::core {
 
 const ParameterSchema* coreKeysFor(PluginKind kind) {
   switch (kind) {
-    case PluginKind::Controller: return controllerLimitsSchema().get();
+    case PluginKind::Controller:
+      return controllerLimitsSchema().get();
     case PluginKind::SimulatedWorld:
-    case PluginKind::SensorSource: return sensorCoreSchema().get();
-    case PluginKind::Actuator: return actuatorCoreSchema().get();
-    default: return nullptr;
+    case PluginKind::SensorSource:
+      return sensorCoreSchema().get();
+    case PluginKind::Actuator:
+      return actuatorCoreSchema().get();
+    default:
+      return nullptr;
   }
 }
 
@@ -34,7 +38,8 @@ void checkSources(const Value& root, std::vector<Diagnostic>& out) {
 
 }  // namespace
 
-PipelineConfig loadPipelineConfig(const std::string& file, const std::vector<std::string>& overrides,
+PipelineConfig loadPipelineConfig(const std::string& file,
+                                  const std::vector<std::string>& overrides,
                                   PluginRegistry& registry) {
   PipelineConfig config;
   config.file = file;
@@ -55,12 +60,11 @@ PipelineConfig loadPipelineConfig(const std::string& file, const std::vector<std
     if (!config.root.find(key)) config.root.set(key, Value::map({}, config.root.location()));
   config.root.assignPaths("");
 
-  pipelineSchema()->validate(config.root, "pipeline", problems, config.base_dir,
-                             [&registry, &config](Value& section, PluginKind kind,
-                                                  std::vector<Diagnostic>& out) {
-                               registry.validateSection(section, kind, out, config.base_dir,
-                                                        &coreKeysFor);
-                             });
+  pipelineSchema()->validate(
+      config.root, "pipeline", problems, config.base_dir,
+      [&registry, &config](Value& section, PluginKind kind, std::vector<Diagnostic>& out) {
+        registry.validateSection(section, kind, out, config.base_dir, &coreKeysFor);
+      });
   checkSources(config.root, problems);
   if (!problems.empty()) throw ConfigError(problems);
   return config;

@@ -18,7 +18,8 @@ struct PipelineConfig {
 /// Reads `file`, applies `--set` overrides in order, validates the top level and every
 /// plugin section (loading the plugins named), and checks cross-key rules (a world, or a
 /// sensor with actuators). Every problem is reported in one ConfigError.
-PipelineConfig loadPipelineConfig(const std::string& file, const std::vector<std::string>& overrides,
+PipelineConfig loadPipelineConfig(const std::string& file,
+                                  const std::vector<std::string>& overrides,
                                   PluginRegistry& registry);
 
 /// Keys the core reads inside plugin sections of `kind` (see pipeline_schema.hpp), or null.

@@ -7,14 +7,19 @@ namespace softafford::core {
 std::shared_ptr<const ParameterSchema> controllerLimitsSchema() {
   static const auto schema = [] {
     auto s = std::make_shared<ParameterSchema>();
-    s->real("max_action_norm").unit("m").defaultValue(2e-4).greaterThan(0)
+    s->real("max_action_norm")
+        .unit("m")
+        .defaultValue(2e-4)
+        .greaterThan(0)
         .doc("largest displacement of one contact in one control step (safety filter clamps)");
     auto strain = std::make_shared<ParameterSchema>();
-    strain->choice("measure", {"area_ratio", "max_stretch", "green"}).defaultValue("area_ratio")
+    strain->choice("measure", {"area_ratio", "max_stretch", "green"})
+        .defaultValue("area_ratio")
         .doc("per-element strain measure");
     strain->real("min").defaultValue(0.0).doc("lower bound of the strain measure");
     strain->real("max").defaultValue(1.4).doc("upper bound of the strain measure");
-    s->section("strain_limit", strain).optional()
+    s->section("strain_limit", strain)
+        .optional()
         .doc("tissue strain bounds given to controllers (e.g. det F <= 1.4)");
     return s;
   }();
@@ -24,7 +29,10 @@ std::shared_ptr<const ParameterSchema> controllerLimitsSchema() {
 std::shared_ptr<const ParameterSchema> sensorCoreSchema() {
   static const auto schema = [] {
     auto s = std::make_shared<ParameterSchema>();
-    s->real("sensor_timeout").unit("s").defaultValue(0.5).greaterThan(0)
+    s->real("sensor_timeout")
+        .unit("s")
+        .defaultValue(0.5)
+        .greaterThan(0)
         .doc("stop every actuator when the newest marker frame is older than this");
     return s;
   }();
@@ -34,7 +42,9 @@ std::shared_ptr<const ParameterSchema> sensorCoreSchema() {
 std::shared_ptr<const ParameterSchema> actuatorCoreSchema() {
   static const auto schema = [] {
     auto s = std::make_shared<ParameterSchema>();
-    s->intList("contacts").optional().min(0)
+    s->intList("contacts")
+        .optional()
+        .min(0)
         .doc("which entries of the pipeline's contacts this actuator drives (default: all)");
     return s;
   }();
@@ -50,41 +60,65 @@ std::shared_ptr<const ParameterSchema> pipelineSchema() {
     s->integer("max_steps").defaultValue(1000).min(1).doc("stop after this many control steps");
 
     auto stop = std::make_shared<ParameterSchema>();
-    stop->real("loss_below").optional().min(0)
+    stop->real("loss_below")
+        .optional()
+        .min(0)
         .doc("achieved when the loss 1/2 (k-k*)^T Q (k-k*) is below this");
-    stop->realVector("feature_error_below", 1, -1).optional().greaterThan(0)
-        .doc("achieved when every |k_i - k*_i| is below its bound (one value, or one per "
-             "feature component)");
-    stop->real("loss_reduction").optional().greaterThan(0).lessThan(1)
+    stop->realVector("feature_error_below", 1, -1)
+        .optional()
+        .greaterThan(0)
+        .doc(
+            "achieved when every |k_i - k*_i| is below its bound (one value, or one per "
+            "feature component)");
+    stop->real("loss_reduction")
+        .optional()
+        .greaterThan(0)
+        .lessThan(1)
         .doc("achieved when the loss falls below this fraction of the initial loss");
-    stop->integer("hold_steps").defaultValue(1).min(1)
+    stop->integer("hold_steps")
+        .defaultValue(1)
+        .min(1)
         .doc("the criterion must hold on this many consecutive steps");
-    s->section("stop", stop).defaultValue(Value::map()).doc("stop criteria (any achieved one stops)");
+    s->section("stop", stop)
+        .defaultValue(Value::map())
+        .doc("stop criteria (any achieved one stops)");
 
-    s->plugin("model", PluginKind::DeformationModel).optional()
+    s->plugin("model", PluginKind::DeformationModel)
+        .optional()
         .doc("the controller's deformation model");
-    s->plugin("world", PluginKind::SimulatedWorld).optional()
+    s->plugin("world", PluginKind::SimulatedWorld)
+        .optional()
         .doc("simulated tissue providing the sensor and the actuators");
     s->plugin("sensor", PluginKind::SensorSource).optional().doc("marker tracker (bench)");
     s->pluginList("actuators", PluginKind::Actuator).optional().doc("robot arms (bench)");
-    s->pointRefs("contacts").required()
+    s->pointRefs("contacts")
+        .required()
         .doc("contact points: model node indices or {position: [..]} (m)");
-    s->pointRefs("markers").required()
-        .doc("tracked feature points: model node indices or {position: [..]} (m)");
-    s->pluginList("features", PluginKind::FeatureDescriptor).required().size(1, -1)
+    s->pointRefs("markers").required().doc(
+        "tracked feature points: model node indices or {position: [..]} (m)");
+    s->pluginList("features", PluginKind::FeatureDescriptor)
+        .required()
+        .size(1, -1)
         .doc("task features; their kappa are stacked");
     s->plugin("controller", PluginKind::Controller).required().doc("the control law");
 
     auto affordance = std::make_shared<ParameterSchema>();
-    affordance->plugin("metric", PluginKind::AffordanceMetric).required()
+    affordance->plugin("metric", PluginKind::AffordanceMetric)
+        .required()
         .doc("affordance metric plugin");
-    affordance->real("action_radius").unit("m").optional().greaterThan(0)
+    affordance->real("action_radius")
+        .unit("m")
+        .optional()
+        .greaterThan(0)
         .doc("radius of each contact's action set (default: max_action_norm)");
-    s->section("affordance", affordance).optional()
+    s->section("affordance", affordance)
+        .optional()
         .doc("score the configured contacts before acting");
 
     auto output = std::make_shared<ParameterSchema>();
-    output->integer("frames_every").defaultValue(0).min(0)
+    output->integer("frames_every")
+        .defaultValue(0)
+        .min(0)
         .doc("write VTK frames every N steps (0: never)");
     output->boolean("log").defaultValue(true).doc("write log.csv");
     s->section("output", output).defaultValue(Value::map()).doc("what the run writes");

@@ -65,8 +65,8 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::string& path) {
          "; rebuild the plugin against SoftAfford SDK " + kSdkVersion);
   }
   if (descriptor->struct_size != sizeof(PluginDescriptor)) {
-    fail("plugin descriptor size " + std::to_string(descriptor->struct_size) + " != " +
-         std::to_string(sizeof(PluginDescriptor)) + " (built with an incompatible SDK " +
+    fail("plugin descriptor size " + std::to_string(descriptor->struct_size) +
+         " != " + std::to_string(sizeof(PluginDescriptor)) + " (built with an incompatible SDK " +
          (descriptor->sdk_version ? descriptor->sdk_version : "?") + ")");
   }
   if (!descriptor->toolchain || std::strcmp(descriptor->toolchain, SOFTAFFORD_TOOLCHAIN_TAG) != 0) {

@@ -46,7 +46,8 @@ PluginRegistry::PluginRegistry(std::vector<std::string> search_path, Logger& log
     : search_path_(std::move(search_path)), logger_(logger) {
   context_.logger = &logger_;
   context_.factory = this;
-  logger_.info("plugins", "search path: " + (search_path_.empty() ? "(empty)" : join(search_path_, ", ")));
+  logger_.info("plugins",
+               "search path: " + (search_path_.empty() ? "(empty)" : join(search_path_, ", ")));
 }
 
 std::string PluginRegistry::executablePluginDir() {
@@ -123,9 +124,8 @@ std::shared_ptr<PluginLibrary> PluginRegistry::load(const std::string& name) {
   return library;
 }
 
-void PluginRegistry::validateSection(Value& section, PluginKind kind,
-                                     std::vector<Diagnostic>& out, const std::string& base_dir,
-                                     CoreKeysForKind core_keys) {
+void PluginRegistry::validateSection(Value& section, PluginKind kind, std::vector<Diagnostic>& out,
+                                     const std::string& base_dir, CoreKeysForKind core_keys) {
   const Value* plugin = section.isMap() ? section.find("plugin") : nullptr;
   if (!plugin || !plugin->isString()) {
     out.push_back({section.location(), section.path(), pluginKindName(kind),

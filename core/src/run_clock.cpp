@@ -38,7 +38,11 @@ class WallClock final : public RunClock {
 
 }  // namespace
 
-std::unique_ptr<RunClock> makeSimulatedClock() { return std::make_unique<SimulatedClock>(); }
-std::unique_ptr<RunClock> makeWallClock() { return std::make_unique<WallClock>(); }
+std::unique_ptr<RunClock> makeSimulatedClock() {
+  return std::make_unique<SimulatedClock>();
+}
+std::unique_ptr<RunClock> makeWallClock() {
+  return std::make_unique<WallClock>();
+}
 
 }  // namespace softafford::core

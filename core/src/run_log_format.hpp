@@ -15,10 +15,10 @@ struct LogRow {
   int step = 0;
   double t = 0.0;
   double loss = 0.0;
-  Vector kappa;              ///< o
-  Vector markers;            ///< d*e measured (held) marker positions
-  std::vector<bool> valid;   ///< e
-  Vector action;             ///< d*l filtered action
+  Vector kappa;             ///< o
+  Vector markers;           ///< d*e measured (held) marker positions
+  std::vector<bool> valid;  ///< e
+  Vector action;            ///< d*l filtered action
   std::optional<double> max_strain;
 };
 

@@ -18,8 +18,8 @@ namespace {
 std::atomic<bool> g_stop_requested{false};
 
 enum Stage { kSense, kFeatures, kControl, kSafety, kActuate, kModel, kWorld, kLog, kStageCount };
-const std::vector<std::string> kStageNames = {"sense", "features", "control", "safety",
-                                              "actuate", "model", "world", "log"};
+const std::vector<std::string> kStageNames = {"sense",   "features", "control", "safety",
+                                              "actuate", "model",    "world",   "log"};
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
@@ -41,8 +41,9 @@ class MarkerHold {
     const int e = static_cast<int>(valid_.size());
     for (int i = 0; i < e; ++i) {
       valid_[i] = i < static_cast<int>(frame.valid.size()) && frame.valid[i];
-      if (valid_[i]) held_.segment(dimension_ * i, dimension_) =
-                         frame.positions.segment(dimension_ * i, dimension_);
+      if (valid_[i])
+        held_.segment(dimension_ * i, dimension_) =
+            frame.positions.segment(dimension_ * i, dimension_);
     }
   }
   const Vector& positions() const { return held_; }
@@ -98,7 +99,9 @@ void scoreAffordance(Pipeline& p, const Vector& s, const Vector& target, RunResu
 
 }  // namespace
 
-void requestStop() { g_stop_requested.store(true); }
+void requestStop() {
+  g_stop_requested.store(true);
+}
 
 RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
   g_stop_requested.store(false);
@@ -267,7 +270,8 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
         result.final_total_strain = total_strain;
       }
       if (frames_every > 0 && p.world && step % frames_every == 0)
-        p.world->writeFrame(frames_dir, step + 1, t + p.dt, target_markers);  // state after the step
+        p.world->writeFrame(frames_dir, step + 1, t + p.dt,
+                            target_markers);  // state after the step
       timings.record(kWorld, msSince(t0));
 
       // Log.

@@ -26,7 +26,7 @@ struct RunResult {
   double final_loss = 0.0;
   Vector final_kappa, target_kappa;
   std::optional<double> marker_rmse_m;
-  std::optional<double> max_strain;       ///< max over steps and elements
+  std::optional<double> max_strain;  ///< max over steps and elements
   std::optional<double> final_total_strain;
   std::optional<double> affordance_score;
   std::string affordance_unit, affordance_detail;

@@ -35,7 +35,8 @@ std::string freshRunDirectory(const std::string& name) {
   char stamp[32];
   std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::gmtime(&now));
   std::string safe;
-  for (char c : name) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  for (char c : name)
+    safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
   fs::path base = fs::path("runs") / (safe + "-" + stamp);
   fs::path dir = base;
   for (int n = 2; fs::exists(dir); ++n) dir = base.string() + "-" + std::to_string(n);
@@ -43,9 +44,9 @@ std::string freshRunDirectory(const std::string& name) {
 }
 
 void writeResolvedConfig(const PipelineConfig& config, const std::string& dir) {
-  writeFile(fs::path(dir) / "config.resolved.yaml",
-            "# resolved from " + config.file + " by softafford " + versionString() + "\n" +
-                toYaml(config.root));
+  writeFile(fs::path(dir) / "config.resolved.yaml", "# resolved from " + config.file +
+                                                        " by softafford " + versionString() + "\n" +
+                                                        toYaml(config.root));
 }
 
 std::string summaryJson(const Pipeline& p, const RunResult& r) {

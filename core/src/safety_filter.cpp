@@ -36,7 +36,8 @@ SafetyVerdict SafetyFilter::checkSensorAge(double now, double frame_time, double
   SafetyVerdict verdict;
   if (now - frame_time > timeout) {
     char text[160];
-    std::snprintf(text, sizeof(text), "sensor data is stale: newest frame is %.3f s old (timeout %.3f s)",
+    std::snprintf(text, sizeof(text),
+                  "sensor data is stale: newest frame is %.3f s old (timeout %.3f s)",
                   now - frame_time, timeout);
     verdict.ok = false;
     verdict.fault = text;

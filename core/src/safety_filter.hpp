@@ -8,9 +8,9 @@
 namespace softafford::core {
 
 struct SafetyVerdict {
-  bool ok = true;          ///< false: a fault; the run stops every actuator
+  bool ok = true;  ///< false: a fault; the run stops every actuator
   int clamped_contacts = 0;
-  std::string fault;       ///< why, when !ok
+  std::string fault;  ///< why, when !ok
 };
 
 /// Checks a proposed action (d*l, m): rejects NaN/Inf and a wrong size, and clamps each

@@ -53,9 +53,9 @@ CliResult runCli(const std::vector<std::string>& args, int timeout_s) {
 std::string freshDir(const std::string& name) {
   static int counter = 0;
   const char* tmp = std::getenv("TMPDIR");
-  std::filesystem::path dir = std::filesystem::path(tmp ? tmp : "/tmp") /
-                              ("softafford-test-" + std::to_string(getpid()) + "-" + name + "-" +
-                               std::to_string(counter++));
+  std::filesystem::path dir =
+      std::filesystem::path(tmp ? tmp : "/tmp") / ("softafford-test-" + std::to_string(getpid()) +
+                                                   "-" + name + "-" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
@@ -72,7 +72,9 @@ void writeFile(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
-YAML::Node readJson(const std::string& path) { return YAML::LoadFile(path); }
+YAML::Node readJson(const std::string& path) {
+  return YAML::LoadFile(path);
+}
 
 int lineCount(const std::string& path) {
   std::ifstream in(path);

@@ -9,8 +9,8 @@
 namespace softafford::test {
 
 struct CliResult {
-  int status = -1;      ///< exit status (128 + signal if killed)
-  std::string out, err; ///< stdout, stderr
+  int status = -1;       ///< exit status (128 + signal if killed)
+  std::string out, err;  ///< stdout, stderr
 };
 
 /// Runs `softafford ARGS...` (no shell; arguments passed as is), with a time limit.

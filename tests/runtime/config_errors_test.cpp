@@ -11,22 +11,22 @@ namespace {
 
 // A valid pipeline; tests replace one line to break it.
 const char* const kValid =
-    "name: errors\n"                                 // 1
-    "max_steps: 10\n"                                // 2
-    "dt: 0.01\n"                                     // 3
-    "model:\n"                                       // 4
-    "  plugin: test_model\n"                         // 5
-    "  cells: 4\n"                                   // 6
-    "world:\n"                                       // 7
-    "  plugin: test_world\n"                         // 8
-    "contacts: [12, 14]\n"                           // 9
-    "markers: [7, 17]\n"                             // 10
-    "features:\n"                                    // 11
-    "  - plugin: test_feature\n"                     // 12
-    "    offset: [0.004, 0.0]\n"                     // 13
-    "controller:\n"                                  // 14
-    "  plugin: test_controller\n"                    // 15
-    "  use_model: true\n";                           // 16
+    "name: errors\n"               // 1
+    "max_steps: 10\n"              // 2
+    "dt: 0.01\n"                   // 3
+    "model:\n"                     // 4
+    "  plugin: test_model\n"       // 5
+    "  cells: 4\n"                 // 6
+    "world:\n"                     // 7
+    "  plugin: test_world\n"       // 8
+    "contacts: [12, 14]\n"         // 9
+    "markers: [7, 17]\n"           // 10
+    "features:\n"                  // 11
+    "  - plugin: test_feature\n"   // 12
+    "    offset: [0.004, 0.0]\n"   // 13
+    "controller:\n"                // 14
+    "  plugin: test_controller\n"  // 15
+    "  use_model: true\n";         // 16
 
 std::string replaceLine(const std::string& text, int line, const std::string& replacement) {
   std::string out;
@@ -51,8 +51,8 @@ Checked check(const std::string& text, std::vector<std::string> extra = {}) {
   c.file = test::freshDir("cfg") + "/pipeline.yaml";
   test::writeFile(c.file, text);
   std::vector<std::string> v = {"validate", c.file, "--plugin-path", TEST_PLUGIN_DIR};
-  std::vector<std::string> r = {"run", c.file, "--plugin-path", TEST_PLUGIN_DIR, "--out",
-                                test::freshDir("out")};
+  std::vector<std::string> r = {"run",           c.file,  "--plugin-path",
+                                TEST_PLUGIN_DIR, "--out", test::freshDir("out")};
   v.insert(v.end(), extra.begin(), extra.end());
   r.insert(r.end(), extra.begin(), extra.end());
   c.validate = test::runCli(v);
@@ -63,7 +63,8 @@ Checked check(const std::string& text, std::vector<std::string> extra = {}) {
 void expectError(const Checked& c, const std::string& where, const std::string& what) {
   for (const auto* result : {&c.validate, &c.run}) {
     EXPECT_EQ(result->status, 2) << result->err;
-    EXPECT_NE(result->err.find(where), std::string::npos) << "want: " << where << "\n" << result->err;
+    EXPECT_NE(result->err.find(where), std::string::npos) << "want: " << where << "\n"
+                                                          << result->err;
     EXPECT_NE(result->err.find(what), std::string::npos) << "want: " << what << "\n" << result->err;
   }
 }

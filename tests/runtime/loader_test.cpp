@@ -42,7 +42,8 @@ TEST(Loader, RefusesAbiMismatchNamingBothVersions) {
 }
 
 TEST(Loader, RefusesMissingEntryPoint) {
-  const std::string message = loadError(std::string(BAD_PLUGIN_DIR) + "/noentry/softafford_noentry.so");
+  const std::string message =
+      loadError(std::string(BAD_PLUGIN_DIR) + "/noentry/softafford_noentry.so");
   EXPECT_NE(message.find("no entry point 'softafford_plugin_v1'"), std::string::npos) << message;
 }
 
@@ -145,7 +146,8 @@ TEST(Cli, PluginsListsKindsAndRefusesBrokenOnesClearly) {
       EXPECT_EQ(p["kind"].as<std::string>(), "world");
     }
   EXPECT_TRUE(found);
-  auto bad = test::runCli({"plugins", "badabi", "--plugin-path", std::string(BAD_PLUGIN_DIR) + "/abi"});
+  auto bad =
+      test::runCli({"plugins", "badabi", "--plugin-path", std::string(BAD_PLUGIN_DIR) + "/abi"});
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("ABI version 999"), std::string::npos) << bad.err;
   auto described = test::runCli({"plugins", "test_controller", "--plugin-path", TEST_PLUGIN_DIR});

@@ -12,7 +12,9 @@
 namespace softafford {
 namespace {
 
-std::string config(const std::string& name) { return std::string(TEST_CONFIG_DIR) + "/" + name; }
+std::string config(const std::string& name) {
+  return std::string(TEST_CONFIG_DIR) + "/" + name;
+}
 
 struct RunOutcome {
   test::CliResult cli;
@@ -23,11 +25,12 @@ struct RunOutcome {
 RunOutcome run(const std::string& file, std::vector<std::string> extra = {}) {
   RunOutcome r;
   r.dir = test::freshDir("run");
-  std::vector<std::string> args = {"run", config(file), "--out", r.dir, "--plugin-path",
-                                   TEST_PLUGIN_DIR};
+  std::vector<std::string> args = {"run", config(file),    "--out",
+                                   r.dir, "--plugin-path", TEST_PLUGIN_DIR};
   args.insert(args.end(), extra.begin(), extra.end());
   r.cli = test::runCli(args);
-  if (std::filesystem::exists(r.dir + "/summary.json")) r.summary = test::readJson(r.dir + "/summary.json");
+  if (std::filesystem::exists(r.dir + "/summary.json"))
+    r.summary = test::readJson(r.dir + "/summary.json");
   return r;
 }
 
@@ -77,7 +80,8 @@ TEST(RunLoop, ModelBasedPipelineConvergesAndWritesEveryOutput) {
   const std::string resolved = test::readFile(r.dir + "/config.resolved.yaml");
   EXPECT_NE(resolved.find("sensor_timeout"), std::string::npos);
   EXPECT_NE(resolved.find("hold_steps"), std::string::npos);
-  auto again = test::runCli({"validate", r.dir + "/config.resolved.yaml", "--plugin-path", TEST_PLUGIN_DIR});
+  auto again =
+      test::runCli({"validate", r.dir + "/config.resolved.yaml", "--plugin-path", TEST_PLUGIN_DIR});
   EXPECT_EQ(again.status, 0) << again.err;
 }
 
@@ -111,8 +115,8 @@ TEST(RunLoop, HoldStepsRequiresConsecutiveSteps) {
 }
 
 TEST(SafetyFilter, ClampsAnOversizedActionToTheNormBound) {
-  RunOutcome r = run("toy_model_based.yaml",
-              {"--set", "controller.inject=oversize", "--set", "max_steps=5"});
+  RunOutcome r =
+      run("toy_model_based.yaml", {"--set", "controller.inject=oversize", "--set", "max_steps=5"});
   EXPECT_EQ(r.cli.status, 1) << r.cli.err;
   EXPECT_EQ(r.summary["clamped_actions"].as<int>(), 10);  // 2 contacts x 5 steps
   const auto x = logColumn(r.dir, "action0_x"), y = logColumn(r.dir, "action0_y");
@@ -122,9 +126,9 @@ TEST(SafetyFilter, ClampsAnOversizedActionToTheNormBound) {
 
 TEST(SafetyFilter, RejectsNaNAndStopsTheActuators) {
   const std::string record = test::freshDir("rec") + "/arm.txt";
-  RunOutcome r = run("toy_bench.yaml", {"--set", "controller.inject=nan", "--set",
-                                 "controller.inject_after=2", "--set",
-                                 "actuators[0].record=" + record});
+  RunOutcome r =
+      run("toy_bench.yaml", {"--set", "controller.inject=nan", "--set", "controller.inject_after=2",
+                             "--set", "actuators[0].record=" + record});
   EXPECT_EQ(r.cli.status, 3) << r.cli.err;
   EXPECT_NE(r.summary["stop_reason"].as<std::string>().find("non-finite"), std::string::npos);
   EXPECT_EQ(r.summary["steps"].as<int>(), 2);
@@ -134,7 +138,7 @@ TEST(SafetyFilter, RejectsNaNAndStopsTheActuators) {
 
 TEST(SafetyFilter, StopsOnAStaleSensor) {
   RunOutcome r = run("toy_model_based.yaml",
-              {"--set", "world.stale_after=3", "--set", "world.sensor_timeout=0.025"});
+                     {"--set", "world.stale_after=3", "--set", "world.sensor_timeout=0.025"});
   EXPECT_EQ(r.cli.status, 3) << r.cli.err;
   const std::string reason = r.summary["stop_reason"].as<std::string>();
   EXPECT_NE(reason.find("stale"), std::string::npos) << reason;
@@ -162,8 +166,9 @@ TEST(RunLoop, InvalidMarkersHoldTheirLastValidValue) {
 }
 
 TEST(RunLoop, AffordanceStageScoresTheConfiguredContacts) {
-  RunOutcome r = run("toy_model_based.yaml", {"--set", "affordance={metric: {plugin: test_affordance}}",
-                                       "--set", "max_steps=1"});
+  RunOutcome r =
+      run("toy_model_based.yaml",
+          {"--set", "affordance={metric: {plugin: test_affordance}}", "--set", "max_steps=1"});
   ASSERT_TRUE(r.summary["affordance"]) << r.cli.err;
   // Analytic: markers 7 = (0.05, 0.025), 17 = (0.05, 0.075) (4x4 cells of 0.025 m); contacts
   // 12 = (0.05, 0.05), 14 = (0.1, 0.05); error -0.004 in x for both markers; radius 0.001.

@@ -36,8 +36,7 @@ TEST(SafetyFilterUnit, RejectsNonFiniteAndWrongSize) {
 TEST(SafetyFilterUnit, SensorAge) {
   EXPECT_TRUE(SafetyFilter::checkSensorAge(1.0, 0.9, 0.2).ok);
   EXPECT_FALSE(SafetyFilter::checkSensorAge(1.0, 0.7, 0.2).ok);
-  EXPECT_FALSE(
-      SafetyFilter::checkSensorAge(0.0, -std::numeric_limits<double>::infinity(), 0.2).ok);
+  EXPECT_FALSE(SafetyFilter::checkSensorAge(0.0, -std::numeric_limits<double>::infinity(), 0.2).ok);
 }
 
 }  // namespace

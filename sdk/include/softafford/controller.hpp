@@ -22,8 +22,8 @@ namespace softafford {
 class DeformationModel;
 
 struct ControlLimits {
-  double max_action_norm = 0.0;        ///< per contact per step, m (Euclidean norm)
-  std::optional<StrainLimit> strain;   ///< per-element strain bounds, if the task sets them
+  double max_action_norm = 0.0;       ///< per contact per step, m (Euclidean norm)
+  std::optional<StrainLimit> strain;  ///< per-element strain bounds, if the task sets them
 };
 
 /// Everything a controller may use in one step. Sizes: d dimension, e markers, l contacts,

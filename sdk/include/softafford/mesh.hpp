@@ -17,9 +17,9 @@ enum class ElementType {
 struct Mesh {
   int dimension = 2;  ///< coordinates per node, 2 or 3
   ElementType element_type = ElementType::Triangle;
-  Vector rest;                 ///< d*n rest positions, node-major
-  Eigen::MatrixXi elements;    ///< one row per element, 3 (triangle) or 4 (tet) node indices
-  std::string source;          ///< "rectangle 0.1x0.1 h=0.01", a file path, ...
+  Vector rest;               ///< d*n rest positions, node-major
+  Eigen::MatrixXi elements;  ///< one row per element, 3 (triangle) or 4 (tet) node indices
+  std::string source;        ///< "rectangle 0.1x0.1 h=0.01", a file path, ...
 
   int nodeCount() const { return dimension == 0 ? 0 : static_cast<int>(rest.size()) / dimension; }
   int elementCount() const { return static_cast<int>(elements.rows()); }

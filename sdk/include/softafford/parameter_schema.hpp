@@ -32,19 +32,19 @@ enum class ParameterType {
   Int,
   Real,
   String,
-  Choice,      ///< a string from a fixed set
-  Path,        ///< a file path; relative paths are resolved against the YAML file's folder
-  RealVector,  ///< a list of reals (integers accepted) with a size range
-  IntList,     ///< a list of integers (a single integer is accepted as a list of one)
-  Section,     ///< a nested map validated against a sub-schema
-  SectionList, ///< a list of maps, each validated against a sub-schema
-  Plugin,      ///< a nested plugin section {plugin: NAME, ...} of a given kind
-  PluginList,  ///< a list of plugin sections of a given kind
-  NodeSet,     ///< node selection: an index, a list of indices, or a map with one of
-               ///< box: {min: [..], max: [..]}, plane: {point, normal, tolerance},
-               ///< nearest: [x, y(, z)], all: true; or a list mixing these (union)
-  PointRefs,   ///< list of points: each a node index, or {position: [x, y(, z)]}
-  Any,         ///< anything; the plugin validates it itself (use sparingly)
+  Choice,       ///< a string from a fixed set
+  Path,         ///< a file path; relative paths are resolved against the YAML file's folder
+  RealVector,   ///< a list of reals (integers accepted) with a size range
+  IntList,      ///< a list of integers (a single integer is accepted as a list of one)
+  Section,      ///< a nested map validated against a sub-schema
+  SectionList,  ///< a list of maps, each validated against a sub-schema
+  Plugin,       ///< a nested plugin section {plugin: NAME, ...} of a given kind
+  PluginList,   ///< a list of plugin sections of a given kind
+  NodeSet,      ///< node selection: an index, a list of indices, or a map with one of
+                ///< box: {min: [..], max: [..]}, plane: {point, normal, tolerance},
+                ///< nearest: [x, y(, z)], all: true; or a list mixing these (union)
+  PointRefs,    ///< list of points: each a node index, or {position: [x, y(, z)]}
+  Any,          ///< anything; the plugin validates it itself (use sparingly)
 };
 const char* parameterTypeName(ParameterType type);
 
@@ -67,13 +67,13 @@ class ParameterSpec {
   /// Optional without a default: absent stays absent (Value::has() is false).
   ParameterSpec& optional();
   /// Bounds on Int/Real, and on every element of RealVector/IntList.
-  ParameterSpec& min(double lo);           ///< value >= lo
-  ParameterSpec& max(double hi);           ///< value <= hi
-  ParameterSpec& greaterThan(double lo);   ///< value > lo
-  ParameterSpec& lessThan(double hi);      ///< value < hi
+  ParameterSpec& min(double lo);          ///< value >= lo
+  ParameterSpec& max(double hi);          ///< value <= hi
+  ParameterSpec& greaterThan(double lo);  ///< value > lo
+  ParameterSpec& lessThan(double hi);     ///< value < hi
   ParameterSpec& range(double lo, double hi) { return min(lo).max(hi); }
-  ParameterSpec& choices(std::vector<std::string> options);  ///< for Choice
-  ParameterSpec& size(int min_size, int max_size);            ///< for vectors and lists
+  ParameterSpec& choices(std::vector<std::string> options);           ///< for Choice
+  ParameterSpec& size(int min_size, int max_size);                    ///< for vectors and lists
   ParameterSpec& schema(std::shared_ptr<const ParameterSchema> sub);  ///< Section(List)
   ParameterSpec& kind(PluginKind k);                                  ///< Plugin(List)
 
@@ -155,8 +155,7 @@ class ParameterSchema {
   /// diagnostic per problem to `out` (never throws for user errors). `plugin` names the
   /// section in messages. Unknown keys get a "did you mean" suggestion.
   void validate(Value& section, const std::string& plugin, std::vector<Diagnostic>& out,
-                const std::string& base_dir = {},
-                const NestedPluginValidator& nested = {}) const;
+                const std::string& base_dir = {}, const NestedPluginValidator& nested = {}) const;
 
  private:
   std::vector<ParameterSpec> specs_;

@@ -49,14 +49,14 @@ struct PluginError {
 /// Static description of a plugin, returned by its entry point. Plain data: the host reads
 /// abi_version and struct_size before touching anything else.
 struct PluginDescriptor {
-  std::uint32_t abi_version;      ///< SOFTAFFORD_ABI_VERSION the plugin was built with
-  std::uint32_t struct_size;      ///< sizeof(PluginDescriptor) in the plugin's build
-  const char* sdk_version;        ///< "MAJOR.MINOR.PATCH" of the SDK headers used
-  const char* toolchain;          ///< SOFTAFFORD_TOOLCHAIN_TAG of the plugin's build
-  const char* name;               ///< plugin name used in YAML: `plugin: NAME`
-  const char* version;            ///< the plugin's own version
-  const char* doc;                ///< one-line description
-  int kind;                       ///< a PluginKind
+  std::uint32_t abi_version;  ///< SOFTAFFORD_ABI_VERSION the plugin was built with
+  std::uint32_t struct_size;  ///< sizeof(PluginDescriptor) in the plugin's build
+  const char* sdk_version;    ///< "MAJOR.MINOR.PATCH" of the SDK headers used
+  const char* toolchain;      ///< SOFTAFFORD_TOOLCHAIN_TAG of the plugin's build
+  const char* name;           ///< plugin name used in YAML: `plugin: NAME`
+  const char* version;        ///< the plugin's own version
+  const char* doc;            ///< one-line description
+  int kind;                   ///< a PluginKind
   /// The parameter schema (static; valid while the library is loaded).
   const ParameterSchema* (*schema)();
   /// Creates an instance of the interface named by `kind`, returned as a pointer to that
@@ -69,13 +69,34 @@ struct PluginDescriptor {
 namespace detail {
 template <class Interface>
 constexpr PluginKind kindOf();
-template <> constexpr PluginKind kindOf<DeformationModel>() { return PluginKind::DeformationModel; }
-template <> constexpr PluginKind kindOf<FeatureDescriptor>() { return PluginKind::FeatureDescriptor; }
-template <> constexpr PluginKind kindOf<AffordanceMetric>() { return PluginKind::AffordanceMetric; }
-template <> constexpr PluginKind kindOf<Controller>() { return PluginKind::Controller; }
-template <> constexpr PluginKind kindOf<SensorSource>() { return PluginKind::SensorSource; }
-template <> constexpr PluginKind kindOf<Actuator>() { return PluginKind::Actuator; }
-template <> constexpr PluginKind kindOf<SimulatedWorld>() { return PluginKind::SimulatedWorld; }
+template <>
+constexpr PluginKind kindOf<DeformationModel>() {
+  return PluginKind::DeformationModel;
+}
+template <>
+constexpr PluginKind kindOf<FeatureDescriptor>() {
+  return PluginKind::FeatureDescriptor;
+}
+template <>
+constexpr PluginKind kindOf<AffordanceMetric>() {
+  return PluginKind::AffordanceMetric;
+}
+template <>
+constexpr PluginKind kindOf<Controller>() {
+  return PluginKind::Controller;
+}
+template <>
+constexpr PluginKind kindOf<SensorSource>() {
+  return PluginKind::SensorSource;
+}
+template <>
+constexpr PluginKind kindOf<Actuator>() {
+  return PluginKind::Actuator;
+}
+template <>
+constexpr PluginKind kindOf<SimulatedWorld>() {
+  return PluginKind::SimulatedWorld;
+}
 
 inline void copyMessage(PluginError* error, const char* text) {
   std::snprintf(error->message, sizeof(error->message), "%s", text);
@@ -118,25 +139,25 @@ void destroyInstance(void* instance) {
 /// Defines the plugin library's entry point. INTERFACE is the SDK interface class, CLASS the
 /// implementation, NAME the YAML name, VERSION the plugin's version string, DOC one line,
 /// SCHEMA_FN a function returning std::shared_ptr<const softafford::ParameterSchema>.
-#define SOFTAFFORD_PLUGIN(INTERFACE, CLASS, NAME, VERSION, DOC, SCHEMA_FN)                   \
-  namespace {                                                                              \
-  const ::softafford::ParameterSchema* softaffordPluginSchema() {                          \
+#define SOFTAFFORD_PLUGIN(INTERFACE, CLASS, NAME, VERSION, DOC, SCHEMA_FN)                  \
+  namespace {                                                                               \
+  const ::softafford::ParameterSchema* softaffordPluginSchema() {                           \
     static const std::shared_ptr<const ::softafford::ParameterSchema> schema = SCHEMA_FN(); \
-    return schema.get();                                                                   \
-  }                                                                                        \
-  }                                                                                        \
-  SOFTAFFORD_EXPORT const ::softafford::PluginDescriptor* softafford_plugin_v1() {         \
-    static const ::softafford::PluginDescriptor descriptor{                                \
-        SOFTAFFORD_ABI_VERSION,                                                            \
-        static_cast<std::uint32_t>(sizeof(::softafford::PluginDescriptor)),                \
-        SOFTAFFORD_SDK_VERSION_STRING,                                                     \
-        SOFTAFFORD_TOOLCHAIN_TAG,                                                          \
-        NAME,                                                                              \
-        VERSION,                                                                           \
-        DOC,                                                                               \
-        static_cast<int>(::softafford::detail::kindOf<INTERFACE>()),                       \
-        &softaffordPluginSchema,                                                           \
-        &::softafford::detail::createInstance<INTERFACE, CLASS>,                           \
-        &::softafford::detail::destroyInstance<INTERFACE>};                                \
-    return &descriptor;                                                                    \
+    return schema.get();                                                                    \
+  }                                                                                         \
+  }                                                                                         \
+  SOFTAFFORD_EXPORT const ::softafford::PluginDescriptor* softafford_plugin_v1() {          \
+    static const ::softafford::PluginDescriptor descriptor{                                 \
+        SOFTAFFORD_ABI_VERSION,                                                             \
+        static_cast<std::uint32_t>(sizeof(::softafford::PluginDescriptor)),                 \
+        SOFTAFFORD_SDK_VERSION_STRING,                                                      \
+        SOFTAFFORD_TOOLCHAIN_TAG,                                                           \
+        NAME,                                                                               \
+        VERSION,                                                                            \
+        DOC,                                                                                \
+        static_cast<int>(::softafford::detail::kindOf<INTERFACE>()),                        \
+        &softaffordPluginSchema,                                                            \
+        &::softafford::detail::createInstance<INTERFACE, CLASS>,                            \
+        &::softafford::detail::destroyInstance<INTERFACE>};                                 \
+    return &descriptor;                                                                     \
   }

@@ -31,12 +31,12 @@ class PluginFactory {
 
 /// Run-wide facts given to every factory.
 struct PluginContext {
-  double dt = 0.01;                 ///< control period of the pipeline, s
-  std::uint64_t seed = 0;           ///< the pipeline's seed; derive all randomness from it
-  std::string config_dir;           ///< folder of the pipeline file (for relative paths)
-  std::string plugin_name;          ///< the name this plugin was loaded as
-  Logger* logger = &stderrLogger(); ///< never null
-  PluginFactory* factory = nullptr; ///< for nested plugin sections; null in bare unit tests
+  double dt = 0.01;                  ///< control period of the pipeline, s
+  std::uint64_t seed = 0;            ///< the pipeline's seed; derive all randomness from it
+  std::string config_dir;            ///< folder of the pipeline file (for relative paths)
+  std::string plugin_name;           ///< the name this plugin was loaded as
+  Logger* logger = &stderrLogger();  ///< never null
+  PluginFactory* factory = nullptr;  ///< for nested plugin sections; null in bare unit tests
 };
 
 }  // namespace softafford

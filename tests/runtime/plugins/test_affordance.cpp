@@ -5,7 +5,9 @@
 namespace softafford::testing_plugins {
 namespace {
 
-std::shared_ptr<const ParameterSchema> schema() { return std::make_shared<ParameterSchema>(); }
+std::shared_ptr<const ParameterSchema> schema() {
+  return std::make_shared<ParameterSchema>();
+}
 
 class BallAffordance final : public AffordanceMetric {
  public:

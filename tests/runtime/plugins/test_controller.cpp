@@ -10,7 +10,8 @@ std::shared_ptr<const ParameterSchema> schema() {
   auto s = std::make_shared<ParameterSchema>();
   s->boolean("use_model").defaultValue(false).doc("descend through the model's VJP");
   s->real("gain").defaultValue(0.5).greaterThan(0).doc("step = -gain * gradient");
-  s->choice("inject", {"none", "oversize", "nan"}).defaultValue("none")
+  s->choice("inject", {"none", "oversize", "nan"})
+      .defaultValue("none")
       .doc("return a bad action from step inject_after on");
   s->integer("inject_after").defaultValue(0).min(0).doc("first step with the injected action");
   return s;

@@ -6,7 +6,9 @@ namespace {
 
 std::shared_ptr<const ParameterSchema> schema() {
   auto s = std::make_shared<ParameterSchema>();
-  s->realVector("offset", 2, 3).unit("m").defaultValue(std::vector<double>{0.01, 0.0})
+  s->realVector("offset", 2, 3)
+      .unit("m")
+      .defaultValue(std::vector<double>{0.01, 0.0})
       .doc("target displacement of every marker");
   s->integer("expect_markers").defaultValue(-1).doc("if >= 0, the marker count required");
   return s;
@@ -15,13 +17,14 @@ std::shared_ptr<const ParameterSchema> schema() {
 class PointsFeature final : public FeatureDescriptor {
  public:
   PointsFeature(const Value& params, const PluginContext&)
-      : params_(params), offset_(params.getVector("offset")),
+      : params_(params),
+        offset_(params.getVector("offset")),
         expect_(static_cast<int>(params.getInt("expect_markers"))) {}
   void configure(int dimension, int marker_count) override {
     if (expect_ >= 0 && marker_count != expect_)
-      throw params_.errorAt("expect_markers", "test_feature needs " + std::to_string(expect_) +
-                                                  " markers, the pipeline has " +
-                                                  std::to_string(marker_count),
+      throw params_.errorAt("expect_markers",
+                            "test_feature needs " + std::to_string(expect_) +
+                                " markers, the pipeline has " + std::to_string(marker_count),
                             "test_feature");
     if (offset_.size() != dimension)
       throw params_.errorAt("offset", "expected " + std::to_string(dimension) + " numbers",

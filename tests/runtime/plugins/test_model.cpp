@@ -71,8 +71,8 @@ class ToyModel final : public DeformationModel {
       Eigen::Matrix2d Dm, Ds;
       for (int k = 0; k < 2; ++k) {
         Dm.col(k) = mesh_.node(mesh_.elements(e, k + 1)) - mesh_.node(mesh_.elements(e, 0));
-        Ds.col(k) = q_.segment(2 * mesh_.elements(e, k + 1), 2) -
-                    q_.segment(2 * mesh_.elements(e, 0), 2);
+        Ds.col(k) =
+            q_.segment(2 * mesh_.elements(e, k + 1), 2) - q_.segment(2 * mesh_.elements(e, 0), 2);
       }
       per_element[e] = (Ds * Dm.inverse()).determinant();
     }
@@ -91,6 +91,6 @@ class ToyModel final : public DeformationModel {
 }  // namespace
 }  // namespace softafford::testing_plugins
 
-SOFTAFFORD_PLUGIN(softafford::DeformationModel, softafford::testing_plugins::ToyModel,
-                  "test_model", "0.1.0", "test only: linear toy tissue with an exact Jacobian",
+SOFTAFFORD_PLUGIN(softafford::DeformationModel, softafford::testing_plugins::ToyModel, "test_model",
+                  "0.1.0", "test only: linear toy tissue with an exact Jacobian",
                   softafford::testing_plugins::schema)

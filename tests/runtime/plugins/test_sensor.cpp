@@ -41,6 +41,6 @@ class RestSensor final : public SensorSource {
 }  // namespace
 }  // namespace softafford::testing_plugins
 
-SOFTAFFORD_PLUGIN(softafford::SensorSource, softafford::testing_plugins::RestSensor,
-                  "test_sensor", "0.1.0", "test only: markers at rest, dropouts, staleness",
+SOFTAFFORD_PLUGIN(softafford::SensorSource, softafford::testing_plugins::RestSensor, "test_sensor",
+                  "0.1.0", "test only: markers at rest, dropouts, staleness",
                   softafford::testing_plugins::schema)

@@ -42,11 +42,13 @@ class ToyWorld final : public SimulatedWorld {
     frame.frame = static_cast<std::uint64_t>(commands_);
     frame.timestamp = now;
     frame.positions = marker_rest_;
-    const int e = static_cast<int>(marker_rest_.size()) / 2, l = static_cast<int>(tools_.size()) / 2;
+    const int e = static_cast<int>(marker_rest_.size()) / 2,
+              l = static_cast<int>(tools_.size()) / 2;
     for (int i = 0; i < e; ++i)
       for (int j = 0; j < l; ++j)
         frame.positions.segment(2 * i, 2) +=
-            gain_ * toyInfluence(marker_rest_.segment(2 * i, 2), contact_rest_.segment(2 * j, 2), radius_) *
+            gain_ *
+            toyInfluence(marker_rest_.segment(2 * i, 2), contact_rest_.segment(2 * j, 2), radius_) *
             (tools_.segment(2 * j, 2) - contact_rest_.segment(2 * j, 2));
     frame.valid.assign(e, true);
     last_ = frame;
