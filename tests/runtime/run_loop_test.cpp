@@ -180,3 +180,20 @@ TEST(RunLoop, AffordanceStageScoresTheConfiguredContacts) {
 
 }  // namespace
 }  // namespace softafford
+
+namespace softafford {
+namespace {
+
+TEST(RunLoop, RealtimeClockPacesTheLoopAtDt) {
+  // 20 steps at dt = 0.01 s on the wall clock take at least 0.19 s: the loop may never run
+  // faster than 1/dt (a pacing property, not a speed measurement).
+  RunOutcome r = run("toy_model_based.yaml",
+                     {"--realtime", "--set", "max_steps=20", "--set", "stop={loss_below: 0.0}"});
+  EXPECT_EQ(r.cli.status, 1) << r.cli.err;
+  EXPECT_EQ(r.summary["steps"].as<int>(), 20);
+  EXPECT_LE(r.summary["loop_rate_hz"].as<double>(), 20.0 / 0.19);
+  EXPECT_GE(r.summary["deadline_overruns"].as<int>(), 0);
+}
+
+}  // namespace
+}  // namespace softafford
