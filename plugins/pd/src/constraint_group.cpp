@@ -368,26 +368,28 @@ Eigen::MatrixXd oneProjection(const ConstraintGroup& g, int i, const Eigen::Matr
 }
 }  // namespace
 
-Eigen::MatrixXd projectionDerivative(const ConstraintGroup& group, int i, const Eigen::MatrixXd& F,
-                                     Eigen::Quaterniond* warm) {
+namespace {
+/// One element's projection (or its derivative) for the group's (d, k) kernel.
+Eigen::MatrixXd dispatchOne(const ConstraintGroup& group, int i, const Eigen::MatrixXd& F,
+                            Eigen::Quaterniond* warm, bool derivative) {
   return dispatch(group, [&](auto tag) -> Eigen::MatrixXd {
     constexpr int t = decltype(tag)::value;
-    if constexpr (t == 0) return oneProjection<2, 2>(group, i, F, warm, true);
-    if constexpr (t == 1) return oneProjection<3, 3>(group, i, F, warm, true);
-    if constexpr (t == 2) return oneProjection<3, 2>(group, i, F, warm, true);
-    if constexpr (t == 3) return oneProjection<3, 1>(group, i, F, warm, true);
+    if constexpr (t == 0) return oneProjection<2, 2>(group, i, F, warm, derivative);
+    if constexpr (t == 1) return oneProjection<3, 3>(group, i, F, warm, derivative);
+    if constexpr (t == 2) return oneProjection<3, 2>(group, i, F, warm, derivative);
+    if constexpr (t == 3) return oneProjection<3, 1>(group, i, F, warm, derivative);
   });
+}
+}  // namespace
+
+Eigen::MatrixXd projectionDerivative(const ConstraintGroup& group, int i, const Eigen::MatrixXd& F,
+                                     Eigen::Quaterniond* warm) {
+  return dispatchOne(group, i, F, warm, true);
 }
 
 Eigen::MatrixXd projectOne(const ConstraintGroup& group, int i, const Eigen::MatrixXd& F,
                            Eigen::Quaterniond* warm) {
-  return dispatch(group, [&](auto tag) -> Eigen::MatrixXd {
-    constexpr int t = decltype(tag)::value;
-    if constexpr (t == 0) return oneProjection<2, 2>(group, i, F, warm, false);
-    if constexpr (t == 1) return oneProjection<3, 3>(group, i, F, warm, false);
-    if constexpr (t == 2) return oneProjection<3, 2>(group, i, F, warm, false);
-    if constexpr (t == 3) return oneProjection<3, 1>(group, i, F, warm, false);
-  });
+  return dispatchOne(group, i, F, warm, false);
 }
 
 }  // namespace softafford::pd
