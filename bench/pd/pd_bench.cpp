@@ -54,6 +54,9 @@ Fixture& fixture(const BenchCase& c, int threads) {
   // PD_BENCH_JACOBIAN_TOLERANCE overrides the Jacobian solver's relative residual (default 1e-8).
   if (const char* tol = std::getenv("PD_BENCH_JACOBIAN_TOLERANCE"))
     s.jacobian.tolerance = std::atof(tol);
+  // PD_BENCH_PRECONDITIONER=hessian selects the lagged exact-Hessian preconditioner.
+  if (const char* p = std::getenv("PD_BENCH_PRECONDITIONER"); p && std::string(p) == "hessian")
+    s.jacobian.preconditioner = SensitivityPreconditioner::Hessian;
   f.model = std::make_unique<PdModel>(mesh, fixed, s);
   f.model->setContacts({top_nodes.front(), top_nodes.back()});
   f.action = Vector::Zero(2 * d);

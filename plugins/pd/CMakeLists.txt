@@ -2,6 +2,7 @@
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(softafford_pd_impl STATIC
   src/cholmod_factor.cpp
+  src/hessian_preconditioner.cpp
   src/constraint_group.cpp
   src/krylov.cpp
   src/mesh_constraints.cpp

@@ -184,6 +184,50 @@ TEST_P(PdJacobian, WarmStartedJacobianEqualsTheColdOne) {
   EXPECT_LE(maxRelativeColumnError(J_warm, J_cold), 1e-9);
 }
 
+TEST_P(PdJacobian, HessianPreconditionerMatchesFiniteDifferences) {
+  const Case c = make();
+  auto model = build(c);
+  model->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(model->step(c.large_action / 3.0).converged);
+  const Vector q0 = model->positions(), v0 = model->velocities();
+  const double step_error = stepError(*model, q0, v0, c.small_action);
+  Matrix J;
+  const SolveReport r = model->jacobian(JacobianMode::Step, J);
+  EXPECT_EQ(r.method, "krylov-hessian");
+  EXPECT_LE(r.iterations, 2);  // the factor of this very Hessian: PCG is done in one step
+  ASSERT_TRUE(model->solveStatic(c.large_action).converged);
+  const Vector deformed_state = model->positions();
+  const double static_error = staticError(*model, deformed_state, c.small_action);
+  std::printf("[%s] hessian preconditioner: step %.3e, static %.3e (%d PCG iterations)\n", c.name,
+              step_error, static_error, r.iterations);
+  EXPECT_LE(step_error, 1e-5);
+  EXPECT_LE(static_error, 1e-5);
+}
+
+TEST_P(PdJacobian, HessianFactorIsReusedAlongATrajectory) {
+  const Case c = make();
+  auto lagged = build(c), reference = build(c);
+  lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
+  const int cycles = 12;
+  double worst = 0.0;
+  for (int k = 0; k < cycles; ++k) {
+    ASSERT_TRUE(lagged->step(c.small_action).converged);
+    ASSERT_TRUE(reference->step(c.small_action).converged);
+    ASSERT_EQ((lagged->positions() - reference->positions()).norm(), 0.0);
+    Matrix J_lagged, J_reference;
+    const SolveReport r = lagged->jacobian(JacobianMode::Step, J_lagged);
+    ASSERT_TRUE(r.converged) << r.message;
+    ASSERT_TRUE(reference->jacobian(JacobianMode::Step, J_reference).converged);
+    worst = std::max(worst, maxRelativeColumnError(J_lagged, J_reference));
+  }
+  const int factorizations = lagged->hessianFactorizations(JacobianMode::Step);
+  std::printf("[%s] %d Jacobians with %d Hessian factorisations, worst difference %.3e\n", c.name,
+              cycles, factorizations, worst);
+  EXPECT_GE(factorizations, 1);
+  EXPECT_LT(factorizations, cycles);
+  EXPECT_LE(worst, 1e-9);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Meshes, PdJacobian, ::testing::Values(0, 1, 2), [](const ::testing::TestParamInfo<int>& info) {
       return std::string(info.param == 0 ? "Planar" : info.param == 1 ? "Tets" : "Surface");
@@ -213,6 +257,30 @@ TEST(PdJacobianStructure, NonConvergenceIsReported) {
   EXPECT_FALSE(r.converged);
   EXPECT_FALSE(r.message.empty());
   EXPECT_GT(r.residual, 1e-14);
+}
+
+// Away from equilibrium (here a state squashed to half height with a wavy shear) the exact
+// Hessian is indefinite: its Cholesky factorisation fails, and the solve falls back to the PD
+// preconditioner (with MINRES), reported in the method, and still meets the tolerance.
+TEST(PdJacobianStructure, IndefiniteHessianFallsBackToThePdPreconditioner) {
+  const Case c = square2d();
+  Vector q = c.mesh.rest;
+  for (Index i = 0; i < q.size(); i += 2) {
+    q(i + 1) *= 0.5;
+    q(i) += 0.02 * std::sin(40.0 * q(i + 1));
+  }
+  auto lagged = build(c), reference = build(c);
+  lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
+  lagged->setState(q, Vector::Zero(q.size()));
+  reference->setState(q, Vector::Zero(q.size()));
+  Matrix J, J_reference;
+  const SolveReport r = lagged->jacobian(JacobianMode::Static, J);
+  const SolveReport expected = reference->jacobian(JacobianMode::Static, J_reference);
+  ASSERT_TRUE(r.converged) << r.message;
+  ASSERT_TRUE(expected.converged) << expected.message;
+  EXPECT_EQ(r.method, "krylov-pd-fallback+minres");
+  EXPECT_EQ(expected.method, "krylov+minres");
+  EXPECT_LE(maxRelativeColumnError(J, J_reference), 1e-9);
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 // the bending stencil.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <random>
 
 #include "constraint_group.hpp"
@@ -159,6 +161,41 @@ TEST(PdKernels, PolarDecompositionsAreProperAndSymmetric) {
   const Svd32 s32 = svd32(F32);
   EXPECT_LT((s32.U * s32.s.asDiagonal() * s32.V.transpose() - F32).norm(), 1e-13);
   EXPECT_NEAR(s32.normal.dot(s32.U.col(0)), 0.0, 1e-13);
+}
+
+// The warm-started Jacobi eigensolver of the volume term, against Eigen's QR-based solver:
+// random symmetric matrices from a cold and from a nearby warm start, and repeated
+// eigenvalues (the rest state S = I and a double eigenvalue).
+TEST(PdKernels, JacobiEigenDecompositionIsExactAndWarmStartsAreCheap) {
+  auto check = [](const Mat3& S, Eigen::Quaterniond& warm, const char* what) {
+    Mat3 V;
+    Eigen::Vector3d lambda;
+    ASSERT_TRUE(symmetricEigen3(S, warm, V, lambda)) << what;
+    const double scale = std::max(S.norm(), 1e-300);
+    EXPECT_LT((V * lambda.asDiagonal() * V.transpose() - S).norm() / scale, 1e-14) << what;
+    EXPECT_LT((V.transpose() * V - Mat3::Identity()).norm(), 1e-14) << what;
+    EXPECT_NEAR(V.determinant(), 1.0, 1e-14) << what;
+    Eigen::Vector3d sorted = lambda;
+    std::sort(sorted.data(), sorted.data() + 3);
+    const Eigen::Vector3d expected = Eigen::SelfAdjointEigenSolver<Mat3>(S).eigenvalues();
+    EXPECT_LT((sorted - expected).norm() / scale, 1e-14) << what;
+  };
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const Mat3 F = randomF(3, 3, 0.5, seed);
+    const Mat3 S = 0.5 * (F + F.transpose());
+    Eigen::Quaterniond warm = Eigen::Quaterniond::Identity();
+    check(S, warm, "cold");
+    std::mt19937 rng(seed + 100);
+    std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+    Mat3 dS;
+    for (int r = 0; r < 3; ++r)
+      for (int c = r; c < 3; ++c) dS(r, c) = dS(c, r) = u(rng);
+    check(S + dS, warm, "warm");
+  }
+  Eigen::Quaterniond warm(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  check(Mat3::Identity(), warm, "identity");
+  check(Eigen::Vector3d(1.0, 1.0, 2.0).asDiagonal().toDenseMatrix(), warm, "double eigenvalue");
+  check(Mat3::Zero(), warm, "zero");
 }
 
 TEST(PdKernels, HingeStencilVanishesOnPlanarHinges) {

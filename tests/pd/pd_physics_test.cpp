@@ -305,6 +305,24 @@ TEST(PdParameters, InvalidValuesGiveConfigErrors) {
     ASSERT_TRUE(diagnostics.empty());
     EXPECT_THROW(PdModel(v, PluginContext{}), ConfigError);
   }
+  {
+    Value v = plainSection();
+    Value jacobian = Value::map();
+    jacobian.set("solver", Value::string("fixed_point"));
+    jacobian.set("preconditioner", Value::string("hessian"));
+    v.set("jacobian", jacobian);
+    std::vector<Diagnostic> diagnostics;
+    pdSchema()->validate(v, "pd", diagnostics);
+    ASSERT_TRUE(diagnostics.empty());
+    try {
+      PdModel model(v, PluginContext{});
+      ADD_FAILURE() << "fixed_point with the hessian preconditioner was accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("preconditioner: hessian needs solver: krylov"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "cholmod_factor.hpp"
 
+#include <omp.h>
+
 #include <cstring>
 #include <stdexcept>
 
@@ -9,12 +11,42 @@ namespace {
 void quietCommon(cholmod_common& c) {
   cholmod_start(&c);
   c.print = 0;
-  // The reference BLAS of this platform makes supernodal solves slow for the sizes used here.
-  c.supernodal = CHOLMOD_SIMPLICIAL;
+  // Supernodal where the factor is dense enough to pay for BLAS-3 (CHOLMOD's flop-per-entry
+  // switch), simplicial otherwise. Fast with an optimised BLAS (OpenBLAS, installed by
+  // scripts/install-deps); the reference BLAS makes supernodal factors several times slower.
+  c.supernodal = CHOLMOD_AUTO;
+  c.supernodal_switch = 150;  // 2D Hessians (~60 flops per entry) are faster simplicial
+  // LL' also for simplicial factors: CHOLMOD's simplicial LDL' accepts negative pivots, so an
+  // indefinite matrix would pass as "factorised" and then fail as a preconditioner.
+  c.final_ll = 1;
   c.error_handler = nullptr;
 }
 
-cholmod_sparse viewLower(const Eigen::SparseMatrix<double>& A) {
+// Limits the OpenMP team CHOLMOD opens inside its calls for the lifetime of this object.
+// cholmod_super_numeric asks for a fixed team of 4 threads (CHOLMOD_OMP_NUM_THREADS, set when
+// CHOLMOD was built); with one thread requested, parallel regions are made inactive instead.
+class ScopedOmpThreads {
+ public:
+  explicit ScopedOmpThreads(int threads)
+      : saved_threads_(omp_get_max_threads()), saved_levels_(omp_get_max_active_levels()) {
+    omp_set_num_threads(threads);
+    if (threads <= 1) omp_set_max_active_levels(0);
+  }
+  ~ScopedOmpThreads() {
+    omp_set_max_active_levels(saved_levels_);
+    omp_set_num_threads(saved_threads_);
+  }
+  ScopedOmpThreads(const ScopedOmpThreads&) = delete;
+  ScopedOmpThreads& operator=(const ScopedOmpThreads&) = delete;
+
+ private:
+  int saved_threads_, saved_levels_;
+};
+
+// A compressed sparse matrix (column-major, or row-major read as its transpose) as a
+// symmetric CHOLMOD matrix of which the lower triangle is read.
+template <class Sparse>
+cholmod_sparse viewLower(const Sparse& A) {
   cholmod_sparse s;
   std::memset(&s, 0, sizeof(s));
   s.nrow = static_cast<size_t>(A.rows());
@@ -59,32 +91,55 @@ void CholmodFactor::release() {
   if (factor_) cholmod_free_factor(&factor_, &common_);
   factor_ = nullptr;
   rows_ = 0;
+  numeric_ = false;
 }
 
 bool CholmodFactor::factorize(const Eigen::SparseMatrix<double>& A) {
-  release();
-  error_.clear();
   if (A.rows() != A.cols()) {
+    release();
     error_ = "matrix is not square";
     return false;
-  }
-  if (A.rows() == 0) {
-    rows_ = 0;
-    return true;
   }
   Eigen::SparseMatrix<double> compressed = A;
   compressed.makeCompressed();
   cholmod_sparse view = viewLower(compressed);
-  factor_ = cholmod_analyze(&view, &common_);
-  if (!factor_) {
-    error_ = "CHOLMOD analysis failed (status " + std::to_string(common_.status) + ")";
+  return factorizeView(view, false);
+}
+
+bool CholmodFactor::factorizeSymmetric(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A,
+                                       bool same_pattern) {
+  if (A.rows() != A.cols() || !A.isCompressed()) {
+    release();
+    error_ = "matrix is not square and compressed";
     return false;
+  }
+  cholmod_sparse view = viewLower(A);
+  return factorizeView(view, same_pattern);
+}
+
+bool CholmodFactor::factorizeView(cholmod_sparse& view, bool reuse_analysis) {
+  error_.clear();
+  numeric_ = false;
+  const ScopedOmpThreads team(threads_);
+  const bool reuse = reuse_analysis && factor_ && factor_->n == view.nrow;
+  if (!reuse) release();
+  if (view.nrow == 0) {
+    rows_ = 0;
+    numeric_ = true;
+    return true;
+  }
+  if (!reuse) {
+    factor_ = cholmod_analyze(&view, &common_);
+    if (!factor_) {
+      error_ = "CHOLMOD analysis failed (status " + std::to_string(common_.status) + ")";
+      return false;
+    }
   }
   cholmod_factorize(&view, factor_, &common_);
   if (common_.status == CHOLMOD_NOT_POSDEF || factor_->minor < factor_->n) {
+    // The symbolic analysis stays valid for the next matrix of the same pattern.
     error_ = "matrix is not positive definite (CHOLMOD stopped at column " +
              std::to_string(factor_->minor) + " of " + std::to_string(factor_->n) + ")";
-    release();
     return false;
   }
   if (common_.status < CHOLMOD_OK) {
@@ -92,7 +147,10 @@ bool CholmodFactor::factorize(const Eigen::SparseMatrix<double>& A) {
     release();
     return false;
   }
-  rows_ = static_cast<int>(A.rows());
+  rows_ = static_cast<int>(view.nrow);
+  numeric_ = true;
+  factor_nonzeros_ = common_.lnz;
+  factor_flops_ = common_.fl;
   return true;
 }
 
@@ -101,11 +159,12 @@ void CholmodFactor::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
   if (B.rows() != rows_) throw std::logic_error("CholmodFactor::solve: size mismatch");
   X.resize(B.rows(), B.cols());
   if (rows_ == 0 || B.cols() == 0) return;
-  if (!factor_) throw std::logic_error("CholmodFactor::solve: no factor");
+  if (!valid()) throw std::logic_error("CholmodFactor::solve: no factor");
   if (!workspace) {
     if (!shared_workspace_) shared_workspace_ = std::make_unique<Workspace>();
     workspace = shared_workspace_.get();
   }
+  const ScopedOmpThreads team(threads_);
   cholmod_dense b;
   std::memset(&b, 0, sizeof(b));
   b.nrow = static_cast<size_t>(B.rows());

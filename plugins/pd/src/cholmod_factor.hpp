@@ -39,8 +39,22 @@ class CholmodFactor {
   /// Analyses and factorises A (symmetric; only the lower triangle is read). Returns false
   /// (and sets error()) if A is not positive definite or CHOLMOD fails.
   bool factorize(const Eigen::SparseMatrix<double>& A);
-  bool valid() const { return factor_ != nullptr; }
+  /// Factorises the symmetric A given in row-major storage (read as its transpose, which is
+  /// A; only one triangle is used). With `same_pattern` the previous analysis (fill-reducing
+  /// ordering, symbolic factor) is reused, so only the numeric factorisation is done: A must
+  /// then have the sparsity pattern of the matrix analysed before.
+  bool factorizeSymmetric(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, bool same_pattern);
+  /// OpenMP threads CHOLMOD may use inside analysis, factorisation and solves (it otherwise
+  /// takes the process default, every core). Default 1.
+  void setThreads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+  /// Frees the factor (valid() is then false).
+  void clear() { release(); }
+  bool valid() const { return factor_ != nullptr && numeric_; }
   int rows() const { return rows_; }
+  /// Entries of the factor L and floating-point operations of its last numeric
+  /// factorisation (CHOLMOD's counts; 0 before the first).
+  double factorNonzeros() const { return factor_nonzeros_; }
+  double factorFlops() const { return factor_flops_; }
   const std::string& error() const { return error_; }
 
   /// X = A^{-1} B for a dense B (rows() x m). `workspace` may be null (a shared one is used:
@@ -49,10 +63,14 @@ class CholmodFactor {
 
  private:
   void release();
+  bool factorizeView(cholmod_sparse& view, bool reuse_analysis);
   mutable cholmod_common common_;
   cholmod_factor* factor_ = nullptr;
   mutable std::unique_ptr<Workspace> shared_workspace_;
   int rows_ = 0;
+  int threads_ = 1;
+  double factor_nonzeros_ = 0.0, factor_flops_ = 0.0;
+  bool numeric_ = false;  ///< the numeric factorisation succeeded
   std::string error_;
 };
 

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "rotation_kernels.hpp"
 
@@ -206,7 +207,8 @@ struct Kernel {
     }
   }
 
-  static MatF volume(const MatF& F, double lo, double hi, Eigen::Quaterniond* warm, MatDP* dP) {
+  static MatF volume(const MatF& F, double lo, double hi, Eigen::Quaterniond* warm,
+                     Eigen::Quaterniond* warm_eigen, MatDP* dP) {
     const double p = product(F);
     // Inside a band the projection is the identity; an equality (lo == hi) always uses the
     // manifold projection, whose derivative on the manifold is the tangent projector.
@@ -225,7 +227,7 @@ struct Kernel {
       Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
       Eigen::Quaterniond& q = warm ? *warm : local;
       const Mat3 R = polarRotation3(F, q);
-      const Svd3 svd = signedSvd3(F, R);
+      const Svd3 svd = signedSvd3(F, R, warm_eigen);
       U = svd.U, V = svd.V, s = svd.s;
     } else {
       const Svd32 svd = svd32(F);
@@ -237,13 +239,13 @@ struct Kernel {
   }
 
   static MatF project(const ConstraintGroup& g, int i, const MatF& F, Eigen::Quaterniond* warm,
-                      MatDP* dP) {
+                      Eigen::Quaterniond* warm_eigen, MatDP* dP) {
     if constexpr (K != 1) {
       switch (g.kind) {
         case ProjectionKind::Rotation:
           return rotation(F, warm, dP);
         case ProjectionKind::Volume:
-          return volume(F, g.range_min, g.range_max, warm, dP);
+          return volume(F, g.range_min, g.range_max, warm, warm_eigen, dP);
         case ProjectionKind::Bending:
           break;
       }
@@ -263,14 +265,29 @@ struct Kernel {
   }
 };
 
+// Per-element warm starts of the iterative 3x3 decompositions (tets: polar rotation, and for
+// the volume term also the eigenvectors of the stretch), sized on first use.
+template <int D, int K>
+bool prepareWarmStarts(ConstraintGroup& g) {
+  const bool use_warm = D == 3 && K == 3 && g.kind != ProjectionKind::Bending;
+  if (!use_warm) return false;
+  const size_t count = static_cast<size_t>(g.count());
+  if (g.warm.size() != count) g.warm.assign(count, Eigen::Quaterniond::Identity());
+  if (g.kind == ProjectionKind::Volume && g.warm_eigen.size() != count)
+    g.warm_eigen.assign(count, Eigen::Quaterniond::Identity());
+  return true;
+}
+
+inline Eigen::Quaterniond* warmEigen(ConstraintGroup& g, int i, bool use_warm) {
+  return use_warm && g.kind == ProjectionKind::Volume ? &g.warm_eigen[i] : nullptr;
+}
+
 template <int D, int K, int NN>
 double projectAll(ConstraintGroup& g, const Eigen::MatrixXd& X, Eigen::MatrixXd* Pstack,
                   int row_offset, int threads) {
   using Ker = Kernel<D, K>;
   const int count = g.count();
-  const bool use_warm = D == 3 && K == 3 && g.kind != ProjectionKind::Bending;
-  if (use_warm && static_cast<int>(g.warm.size()) != count)
-    g.warm.assign(count, Eigen::Quaterniond::Identity());
+  const bool use_warm = prepareWarmStarts<D, K>(g);
   double energy = 0.0;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : energy) \
     if (threads > 1 && count >= kParallelMinimum)
@@ -280,7 +297,8 @@ double projectAll(ConstraintGroup& g, const Eigen::MatrixXd& X, Eigen::MatrixXd*
     Eigen::Matrix<double, NN, D> Xe;
     for (int a = 0; a < NN; ++a) Xe.row(a) = X.row(nodes[a]);
     const typename Ker::MatF F = Xe.transpose() * G;
-    const typename Ker::MatF P = Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, nullptr);
+    const typename Ker::MatF P =
+        Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, warmEigen(g, i, use_warm), nullptr);
     energy += 0.5 * g.weight[i] * (F - P).squaredNorm();
     if (Pstack) Pstack->block(row_offset + i * K, 0, K, D) = P.transpose();
   }
@@ -288,37 +306,32 @@ double projectAll(ConstraintGroup& g, const Eigen::MatrixXd& X, Eigen::MatrixXd*
 }
 
 template <int D, int K, int NN>
-void hessianAll(ConstraintGroup& g, const Eigen::MatrixXd& X, std::vector<double>& out,
-                int threads) {
+void hessianAll(ConstraintGroup& g, const Eigen::MatrixXd& X, const std::vector<int>& elements,
+                int threads, const CorrectionSink& sink) {
   using Ker = Kernel<D, K>;
   constexpr int ND = NN * D;
-  const int count = g.count();
-  out.resize(static_cast<size_t>(count) * ND * ND);
-  const bool use_warm = D == 3 && K == 3 && g.kind != ProjectionKind::Bending;
-  if (use_warm && static_cast<int>(g.warm.size()) != count)
-    g.warm.assign(count, Eigen::Quaterniond::Identity());
+  const int count = static_cast<int>(elements.size());
+  const bool use_warm = prepareWarmStarts<D, K>(g);
 #pragma omp parallel for num_threads(threads) \
     schedule(static) if (threads > 1 && count >= kParallelMinimum)
-  for (int i = 0; i < count; ++i) {
+  for (int k = 0; k < count; ++k) {
+    const int i = elements[k];
     const int* nodes = g.nodesOf(i);
     const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
     Eigen::Matrix<double, NN, D> Xe;
     for (int a = 0; a < NN; ++a) Xe.row(a) = X.row(nodes[a]);
     const typename Ker::MatF F = Xe.transpose() * G;
     typename Ker::MatDP dP;
-    Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, &dP);
+    Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, warmEigen(g, i, use_warm), &dP);
     // T[(r,c),(b,j)] = sum_c' dP[(r,c),(j,c')] G(b,c'); Hvar[(a,r),(b,j)] = w sum_c G(a,c) T.
     Eigen::Matrix<double, D * K, ND> T;
     for (int b = 0; b < NN; ++b)
       for (int j = 0; j < D; ++j) T.col(b * D + j) = dP.middleCols(j * K, K) * G.row(b).transpose();
-    Eigen::Map<Eigen::Matrix<double, ND, ND, Eigen::RowMajor>> H(out.data() +
-                                                                 static_cast<size_t>(i) * ND * ND);
+    Eigen::Matrix<double, ND, ND, Eigen::RowMajor> H;
     const double w = g.weight[i];
     for (int a = 0; a < NN; ++a)
-      for (int r = 0; r < D; ++r) {
-        Eigen::Matrix<double, 1, ND> row = G.row(a) * T.middleRows(r * K, K);
-        H.row(a * D + r) = w * row;
-      }
+      for (int r = 0; r < D; ++r) H.row(a * D + r) = w * (G.row(a) * T.middleRows(r * K, K));
+    sink(i, H.data());
   }
 }
 
@@ -343,16 +356,46 @@ double projectGroup(ConstraintGroup& group, const Eigen::MatrixXd& X, Eigen::Mat
   });
 }
 
-void hessianCorrections(ConstraintGroup& group, const Eigen::MatrixXd& X, std::vector<double>& out,
-                        int threads) {
+void hessianCorrections(ConstraintGroup& group, const Eigen::MatrixXd& X,
+                        const std::vector<int>& elements, int threads, const CorrectionSink& sink) {
   dispatch(group, [&](auto tag) {
     constexpr int t = decltype(tag)::value;
-    if constexpr (t == 0) hessianAll<2, 2, 3>(group, X, out, threads);
-    if constexpr (t == 1) hessianAll<3, 3, 4>(group, X, out, threads);
-    if constexpr (t == 2) hessianAll<3, 2, 3>(group, X, out, threads);
-    if constexpr (t == 3) hessianAll<3, 1, 4>(group, X, out, threads);
+    if constexpr (t == 0) hessianAll<2, 2, 3>(group, X, elements, threads, sink);
+    if constexpr (t == 1) hessianAll<3, 3, 4>(group, X, elements, threads, sink);
+    if constexpr (t == 2) hessianAll<3, 2, 3>(group, X, elements, threads, sink);
+    if constexpr (t == 3) hessianAll<3, 1, 4>(group, X, elements, threads, sink);
     return 0;
   });
+}
+
+std::vector<std::vector<int>> colourByNodes(const ConstraintGroup& group, int node_count) {
+  std::vector<std::vector<int>> colours;
+  // For each node, the bit set of colours already used by its constraints (up to 64 colours
+  // per 64-bit word; meshes need far fewer than 64 for one group).
+  std::vector<std::vector<uint64_t>> used(static_cast<size_t>(node_count));
+  for (int i = 0; i < group.count(); ++i) {
+    const int* nodes = group.nodesOf(i);
+    int colour = 0;
+    for (;; ++colour) {
+      const size_t word = static_cast<size_t>(colour) / 64;
+      const uint64_t bit = uint64_t{1} << (colour % 64);
+      bool free = true;
+      for (int a = 0; a < group.nodes_per && free; ++a) {
+        const std::vector<uint64_t>& u = used[static_cast<size_t>(nodes[a])];
+        free = word >= u.size() || !(u[word] & bit);
+      }
+      if (free) break;
+    }
+    const size_t word = static_cast<size_t>(colour) / 64;
+    for (int a = 0; a < group.nodes_per; ++a) {
+      std::vector<uint64_t>& u = used[static_cast<size_t>(nodes[a])];
+      if (u.size() <= word) u.resize(word + 1, 0);
+      u[word] |= uint64_t{1} << (colour % 64);
+    }
+    if (static_cast<int>(colours.size()) <= colour) colours.resize(colour + 1);
+    colours[colour].push_back(i);
+  }
+  return colours;
 }
 
 namespace {
@@ -362,7 +405,7 @@ Eigen::MatrixXd oneProjection(const ConstraintGroup& g, int i, const Eigen::Matr
   typename Kernel<D, K>::MatF Ff = F;
   typename Kernel<D, K>::MatDP dP;
   const typename Kernel<D, K>::MatF P =
-      Kernel<D, K>::project(g, i, Ff, warm, derivative ? &dP : nullptr);
+      Kernel<D, K>::project(g, i, Ff, warm, nullptr, derivative ? &dP : nullptr);
   if (derivative) return dP;
   return P;
 }

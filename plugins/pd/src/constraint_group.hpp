@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
 #include <vector>
 
 namespace softafford::pd {
@@ -22,15 +23,16 @@ enum class ProjectionKind { Rotation, Volume, Bending };
 
 struct ConstraintGroup {
   ProjectionKind kind = ProjectionKind::Rotation;
-  int dim = 2;                              ///< d, coordinates per node
-  int cols = 2;                             ///< K, columns of F
-  int nodes_per = 3;                        ///< NN
-  std::vector<int> nodes;                   ///< count * NN
-  std::vector<double> G;                    ///< count * NN * K, each NN x K column-major
-  std::vector<double> weight;               ///< count, w_i (already including the rest measure)
-  double range_min = 1.0, range_max = 1.0;  ///< Volume only
-  std::vector<double> rest_norm;            ///< Bending only: n0 per hinge
-  std::vector<Eigen::Quaterniond> warm;     ///< warm starts of 3x3 polar decompositions
+  int dim = 2;                                 ///< d, coordinates per node
+  int cols = 2;                                ///< K, columns of F
+  int nodes_per = 3;                           ///< NN
+  std::vector<int> nodes;                      ///< count * NN
+  std::vector<double> G;                       ///< count * NN * K, each NN x K column-major
+  std::vector<double> weight;                  ///< count, w_i (already including the rest measure)
+  double range_min = 1.0, range_max = 1.0;     ///< Volume only
+  std::vector<double> rest_norm;               ///< Bending only: n0 per hinge
+  std::vector<Eigen::Quaterniond> warm;        ///< warm starts of 3x3 polar decompositions
+  std::vector<Eigen::Quaterniond> warm_eigen;  ///< Volume, tets: warm starts of V in F = U S V^T
 
   int count() const { return static_cast<int>(weight.size()); }
   const int* nodesOf(int i) const { return nodes.data() + static_cast<size_t>(i) * nodes_per; }
@@ -45,11 +47,20 @@ struct ConstraintGroup {
 double projectGroup(ConstraintGroup& group, const Eigen::MatrixXd& X, Eigen::MatrixXd* Pstack,
                     int row_offset, int threads);
 
-/// Hessian corrections Hvar_i = w_i K_i^T (dP/dF)(F_i) K_i, where F_i = K_i x_e, one dense
-/// (NN*d) x (NN*d) row-major block per constraint (local dof a*d + coordinate), appended to
-/// `out` (resized to count * (NN*d)^2). The element Hessian is w_i K^T K - Hvar_i.
-void hessianCorrections(ConstraintGroup& group, const Eigen::MatrixXd& X, std::vector<double>& out,
-                        int threads);
+/// Receives one element's Hessian correction: the element index and its dense (NN*d)^2 block,
+/// row-major (local dof a*d + coordinate). Called concurrently for different elements.
+using CorrectionSink = std::function<void(int element, const double* block)>;
+
+/// Hessian corrections Hvar_i = w_i K_i^T (dP/dF)(F_i) K_i, where F_i = K_i x_e, for the
+/// constraints listed in `elements`, each passed to `sink` (the element Hessian is
+/// w_i K^T K - Hvar_i). With threads > 1 the list is split across threads: the caller makes
+/// sure no two listed elements write the same entries (e.g. by colouring).
+void hessianCorrections(ConstraintGroup& group, const Eigen::MatrixXd& X,
+                        const std::vector<int>& elements, int threads, const CorrectionSink& sink);
+
+/// Partition of the group's constraints into colours, no two constraints of one colour
+/// sharing a node (greedy, in index order).
+std::vector<std::vector<int>> colourByNodes(const ConstraintGroup& group, int node_count);
 
 /// dP/dF of one constraint at F (d x K, column-major data) as a (dK) x (dK) matrix, row/col
 /// index r*K + c for F(r, c). Exposed for tests. `warm` is used for 3x3 rotations.

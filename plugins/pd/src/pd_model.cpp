@@ -66,6 +66,7 @@ void PdModel::initialise() {
   system_->setBoundary(fixed_, contacts_);
   for (int t = 0; t < settings_.threads; ++t)
     workspaces_.push_back(std::make_unique<CholmodFactor::Workspace>());
+  for (HessianPreconditioner& h : hessian_preconditioner_) h.setThreads(settings_.threads);
   reset();
 }
 
@@ -86,6 +87,7 @@ void PdModel::setContacts(const NodeList& nodes) {
   system_->setBoundary(fixed_, nodes);
   contacts_ = nodes;
   for (Eigen::MatrixXd& w : warm_jacobian_) w.resize(0, 0);
+  for (HessianPreconditioner& h : hessian_preconditioner_) h.clear();  // new pattern of H_ff
 }
 
 void PdModel::reset() {
@@ -222,7 +224,9 @@ SolveReport PdModel::newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::Ma
   report.converged = system_->freeCount() == 0;
   double grad0 = -1.0;
   int fallbacks = 0;
-  SensitivitySettings inner{SensitivitySolver::Krylov, 1e-2, 400};
+  SensitivitySettings inner;
+  inner.tolerance = 1e-2;
+  inner.max_iterations = 400;
   for (int k = 1; k <= it.max_iterations && !report.converged; ++k) {
     const Vector grad = system_->gradient(mode, X, Y, P);
     const double gnorm = grad.norm();

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "hessian_preconditioner.hpp"
+#include "krylov.hpp"
 #include "mesh_constraints.hpp"
 #include "pd_settings.hpp"
 #include "pd_system.hpp"
@@ -51,9 +53,15 @@ class PdModel : public DeformationModel {
   /// recordObjectiveTrace(true) was called (it costs one more local step).
   const std::vector<double>& lastObjectiveTrace() const { return trace_; }
   void recordObjectiveTrace(bool on) { record_trace_ = on; }
-  /// Jacobian solves start from the previous Jacobian of the same mode; this forgets it.
+  /// Jacobian solves start from the previous Jacobian of the same mode, and the `hessian`
+  /// preconditioner reuses an earlier factor; this forgets both.
   void clearWarmStart() {
     for (Eigen::MatrixXd& w : warm_jacobian_) w.resize(0, 0);
+    for (HessianPreconditioner& h : hessian_preconditioner_) h.markStale();
+  }
+  /// Numeric factorisations of the Hessian preconditioner so far (step, static modes).
+  int hessianFactorizations(JacobianMode mode) const {
+    return hessian_preconditioner_[mode == JacobianMode::Step ? 0 : 1].factorizations();
   }
   /// PD elastic energy sum_i w_i/2 ||F_i - P(F_i)||^2 at the current state (J).
   double elasticEnergy();
@@ -78,6 +86,11 @@ class PdModel : public DeformationModel {
   /// Solves H X = B (columns in parallel) with the configured sensitivity solver.
   SolveReport solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
                                const SensitivitySettings& s);
+  /// One pass of the configured iteration over the columns of B, preconditioned by
+  /// `hessian_factor` if given, else by the PD matrix.
+  std::vector<KrylovStats> solveColumns(SystemMode mode, const Eigen::MatrixXd& B,
+                                        Eigen::MatrixXd& X, const SensitivitySettings& s,
+                                        const CholmodFactor* hessian_factor, bool* minres_used);
 
   std::string name_;
   Mesh mesh_;
@@ -90,6 +103,7 @@ class PdModel : public DeformationModel {
   bool record_trace_ = false;
   std::vector<std::unique_ptr<CholmodFactor::Workspace>> workspaces_;
   Eigen::MatrixXd warm_jacobian_[2];  ///< last free rows of J per mode (initial guesses)
+  HessianPreconditioner hessian_preconditioner_[2];  ///< per mode (jacobian.preconditioner)
 };
 
 }  // namespace softafford::pd

@@ -23,20 +23,16 @@ SystemMode systemMode(JacobianMode mode) {
 }
 }  // namespace
 
-SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
-                                      const SensitivitySettings& s) {
-  SolveReport report;
+std::vector<KrylovStats> PdModel::solveColumns(SystemMode mode, const Eigen::MatrixXd& B,
+                                               Eigen::MatrixXd& X, const SensitivitySettings& s,
+                                               const CholmodFactor* hessian_factor,
+                                               bool* minres_used) {
   const bool krylov = s.solver == SensitivitySolver::Krylov;
-  report.method = krylov ? "krylov" : "fixed-point";
   const Index m = B.cols();
-  // X is the initial guess if it has the right shape (warm start), else zero.
-  if (X.rows() != B.rows() || X.cols() != m || !X.allFinite()) X.setZero(B.rows(), m);
-  if (m == 0 || B.rows() == 0) return report;
-  system_->factor(mode);  // surfaces a singular static problem before the parallel region
   // Columns in parallel, unless the system is so small that a thread costs more than it gains.
   const int chunks = B.rows() < 1000 ? 1 : static_cast<int>(std::min<Index>(settings_.threads, m));
   std::vector<KrylovStats> stats(m);
-  bool minres_used = false;
+  bool used_minres = false;
 #pragma omp parallel for num_threads(chunks) schedule(static, 1) if (chunks > 1)
   for (int c = 0; c < chunks; ++c) {
     const Index begin = m * c / chunks, end = m * (c + 1) / chunks;
@@ -44,36 +40,90 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
     BlockOperator H = [&](const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
       system_->multiplyHessian(in, out);
     };
-    BlockOperator A_inv = [&, ws](const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
-      system_->applyPreconditioner(mode, in, out, ws);
+    BlockOperator precondition = [&, ws](const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
+      if (hessian_factor) {
+        hessian_factor->solve(in, out, ws);
+      } else {
+        system_->applyPreconditioner(mode, in, out, ws);
+      }
     };
     const Eigen::MatrixXd Bc = B.middleCols(begin, end - begin);
     Eigen::MatrixXd Xc = X.middleCols(begin, end - begin);
     std::vector<KrylovStats> st =
-        krylov ? blockPcg(H, A_inv, Bc, Xc, s.tolerance, s.max_iterations)
-               : blockFixedPoint(H, A_inv, Bc, Xc, s.tolerance, s.max_iterations);
+        krylov ? blockPcg(H, precondition, Bc, Xc, s.tolerance, s.max_iterations)
+               : blockFixedPoint(H, precondition, Bc, Xc, s.tolerance, s.max_iterations);
     for (Index j = 0; j < Bc.cols(); ++j) {
       if (krylov && st[j].negative_curvature) {
-        // H is indefinite here (e.g. strong compression): MINRES handles it.
+        // H is indefinite here (e.g. strong compression): MINRES handles it (both
+        // preconditioners are positive definite).
         Eigen::VectorXd x = Eigen::VectorXd::Zero(Bc.rows());
         const int used = st[j].iterations;
-        st[j] = minres(H, A_inv, Bc.col(j), x, s.tolerance, s.max_iterations);
+        st[j] = minres(H, precondition, Bc.col(j), x, s.tolerance, s.max_iterations);
         st[j].iterations += used;
         Xc.col(j) = x;
 #pragma omp atomic write
-        minres_used = true;
+        used_minres = true;
       }
       X.col(begin + j) = Xc.col(j);
       stats[begin + j] = st[j];
     }
   }
-  if (minres_used) report.method = "krylov+minres";
-  report.converged = true;
-  for (Index j = 0; j < m; ++j) {
-    report.iterations = std::max(report.iterations, stats[j].iterations);
-    report.residual = std::max(report.residual, stats[j].residual);
-    if (!stats[j].converged) report.converged = false;
+  if (used_minres && minres_used) *minres_used = true;
+  return stats;
+}
+
+SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
+                                      const SensitivitySettings& s) {
+  SolveReport report;
+  const bool krylov = s.solver == SensitivitySolver::Krylov;
+  report.method = krylov ? "krylov" : "fixed-point";
+  // X is the initial guess if it has the right shape (warm start), else zero.
+  if (X.rows() != B.rows() || X.cols() != B.cols() || !X.allFinite()) X.setZero(B.rows(), B.cols());
+  if (B.cols() == 0 || B.rows() == 0) return report;
+  system_->factor(mode);  // surfaces a singular static problem before the parallel region
+  HessianPreconditioner* lagged = nullptr;
+  std::string fallback;
+  if (krylov && s.preconditioner == SensitivityPreconditioner::Hessian) {
+    HessianPreconditioner& hp = hessian_preconditioner_[mode == SystemMode::Step ? 0 : 1];
+    if (hp.prepare(system_->hessian().H)) {
+      lagged = &hp;
+      report.method = "krylov-hessian";
+    } else {
+      fallback = hp.error();
+      report.method = "krylov-pd-fallback";
+    }
   }
+  bool minres_used = false;
+  std::vector<KrylovStats> stats =
+      solveColumns(mode, B, X, s, lagged ? &lagged->factor() : nullptr, &minres_used);
+  auto allConverged = [&] {
+    return std::all_of(stats.begin(), stats.end(),
+                       [](const KrylovStats& k) { return k.converged; });
+  };
+  auto worstIterations = [&] {
+    int worst = 0;
+    for (const KrylovStats& k : stats) worst = std::max(worst, k.iterations);
+    return worst;
+  };
+  int iterations = worstIterations();
+  if (lagged && !allConverged() && !lagged->isCurrent()) {
+    // The old factor preconditioned too poorly: refactorise at this state and continue from X.
+    if (lagged->refresh(system_->hessian().H)) {
+      stats = solveColumns(mode, B, X, s, &lagged->factor(), &minres_used);
+    } else {
+      fallback = lagged->error();
+      lagged = nullptr;
+      report.method = "krylov-pd-fallback";
+      stats = solveColumns(mode, B, X, s, nullptr, &minres_used);
+    }
+    iterations += worstIterations();
+  }
+  if (lagged)
+    lagged->recordSolve(iterations, static_cast<int>(B.cols()), system_->hessian().H.nonZeros());
+  if (minres_used) report.method += "+minres";
+  report.iterations = iterations;
+  report.converged = allConverged();
+  for (const KrylovStats& k : stats) report.residual = std::max(report.residual, k.residual);
   if (!report.converged) {
     bool diverged = false;
     for (const KrylovStats& st : stats) diverged = diverged || st.diverged;
@@ -85,6 +135,9 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
           "; the fixed-point iteration diverges (spectral radius of A^{-1} dA "
           ">= 1): use jacobian.solver: krylov";
   }
+  if (!fallback.empty() && !report.converged)
+    report.message += "; the Hessian preconditioner was not used (" + fallback +
+                      "), the PD matrix preconditioned instead";
   return report;
 }
 

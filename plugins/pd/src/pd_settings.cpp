@@ -82,12 +82,19 @@ std::shared_ptr<const ParameterSchema> jacobianSchema() {
       .doc(
           "sensitivity solver: preconditioned CG (MINRES where the Hessian is indefinite) or the "
           "paper's fixed-point scheme (eq. 17); both use the prefactorised PD matrix");
+  s->choice("preconditioner", {"pd_matrix", "hessian"})
+      .defaultValue("pd_matrix")
+      .doc(
+          "krylov only: the constant PD matrix (factored once per contact set), or the exact "
+          "Hessian (factored when needed and reused along a trajectory; falls back to pd_matrix "
+          "where the Hessian is not positive definite)");
   s->real("tolerance")
       .defaultValue(1e-8)
       .greaterThan(0)
       .lessThan(1)
       .doc("relative residual ||b - H x|| / ||b||");
   s->integer("max_iterations").defaultValue(200).min(1).max(100000).doc("iteration limit");
+
   return s;
 }
 
@@ -202,8 +209,19 @@ PdSettings parseSettings(const Value& params, const PluginContext& context, int 
   const Value jac = sectionOrDefaults(params, "jacobian", jacobianSchema());
   s.jacobian.solver = jac.getString("solver") == "fixed_point" ? SensitivitySolver::FixedPoint
                                                                : SensitivitySolver::Krylov;
+  s.jacobian.preconditioner = jac.getString("preconditioner") == "hessian"
+                                  ? SensitivityPreconditioner::Hessian
+                                  : SensitivityPreconditioner::PdMatrix;
+  if (s.jacobian.solver == SensitivitySolver::FixedPoint &&
+      s.jacobian.preconditioner == SensitivityPreconditioner::Hessian) {
+    throw jac.errorAt("preconditioner",
+                      "preconditioner: hessian needs solver: krylov (the fixed-point scheme of "
+                      "eq. 17 is defined on the constant PD matrix)",
+                      "pd");
+  }
   s.jacobian.tolerance = jac.getReal("tolerance");
   s.jacobian.max_iterations = static_cast<int>(jac.getInt("max_iterations"));
+
   s.threads = static_cast<int>(params.getInt("threads"));
   return s;
 }

@@ -13,6 +13,9 @@ namespace softafford::pd {
 
 enum class ForwardSolver { LocalGlobal, Newton };
 enum class SensitivitySolver { Krylov, FixedPoint };
+/// Preconditioner of the Krylov sensitivity solves: the constant PD matrix A_ff (factored once
+/// per contact set) or the exact Hessian H_ff, factored and reused while it preconditions well.
+enum class SensitivityPreconditioner { PdMatrix, Hessian };
 
 struct MaterialSettings {
   double youngs_modulus = 1e4;  ///< Pa
@@ -43,6 +46,7 @@ struct SensitivitySettings {
   SensitivitySolver solver = SensitivitySolver::Krylov;
   double tolerance = 1e-8;  ///< relative residual
   int max_iterations = 200;
+  SensitivityPreconditioner preconditioner = SensitivityPreconditioner::PdMatrix;
 };
 
 struct PdSettings {

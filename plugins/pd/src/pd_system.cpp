@@ -57,7 +57,8 @@ PdSystem::PdSystem(int dimension, int node_count, std::vector<ConstraintGroup> g
     offset += g.count() * g.cols;
   }
   projection_rows_ = offset;
-  corrections_.resize(groups_.size());
+  step_factor_.setThreads(threads_);
+  static_factor_.setThreads(threads_);
   buildConstantMatrices();
   setBoundary({}, {});
 }
@@ -222,9 +223,9 @@ void PdSystem::buildHessianPattern() {
       for (int r = 0; r < d; ++r) coupling_constant_(d * fa + r, d * j + r) -= it.value();
     }
 
-  // Positions of element blocks and the incidence lists of free nodes.
+  // Positions of element blocks, and colours for a race-free parallel scatter.
   pair_position_.assign(groups_.size(), {});
-  std::vector<int> counts(nf + 1, 0);
+  colours_.assign(groups_.size(), {});
   for (size_t gi = 0; gi < groups_.size(); ++gi) {
     const ConstraintGroup& g = groups_[gi];
     const int NN = g.nodes_per;
@@ -234,7 +235,6 @@ void PdSystem::buildHessianPattern() {
       for (int a = 0; a < NN; ++a) {
         const int fa = free_index_[nodes[a]];
         if (fa < 0) continue;
-        ++counts[fa + 1];
         for (int b = 0; b < NN; ++b) {
           const int fb = free_index_[nodes[b]];
           if (fb >= 0)
@@ -242,20 +242,7 @@ void PdSystem::buildHessianPattern() {
         }
       }
     }
-  }
-  for (int f = 0; f < nf; ++f) counts[f + 1] += counts[f];
-  incidence_start_ = counts;
-  incidence_.assign(counts[nf], {0, 0, 0});
-  std::vector<int> fill(counts.begin(), counts.end() - 1);
-  for (size_t gi = 0; gi < groups_.size(); ++gi) {
-    const ConstraintGroup& g = groups_[gi];
-    for (int i = 0; i < g.count(); ++i) {
-      const int* nodes = g.nodesOf(i);
-      for (int a = 0; a < g.nodes_per; ++a) {
-        const int fa = free_index_[nodes[a]];
-        if (fa >= 0) incidence_[fill[fa]++] = {static_cast<int>(gi), i, a};
-      }
-    }
+    colours_[gi] = colourByNodes(g, n_);
   }
 }
 
@@ -334,44 +321,43 @@ Eigen::MatrixXd PdSystem::elasticGradient(const Eigen::MatrixXd& X,
 }
 
 const PdHessian& PdSystem::assembleHessian(SystemMode mode, const Eigen::MatrixXd& X) {
-  for (size_t gi = 0; gi < groups_.size(); ++gi) {
-    if (groups_[gi].isQuadratic()) {
-      corrections_[gi].clear();
-      continue;
-    }
-    hessianCorrections(groups_[gi], X, corrections_[gi], threads_);
-  }
   const Vector& constant =
       mode == SystemMode::Step ? constant_values_step_ : constant_values_static_;
   std::copy(constant.data(), constant.data() + constant.size(), hessian_.H.valuePtr());
   hessian_.B = coupling_constant_;
   double* values = hessian_.H.valuePtr();
   const int* outer = hessian_.H.outerIndexPtr();
-  const int d = d_, nf = freeCount();
-#pragma omp parallel for num_threads(threads_) schedule(static) if (threads_ > 1 && nf >= 1024)
-  for (int fa = 0; fa < nf; ++fa) {
-    for (int k = incidence_start_[fa]; k < incidence_start_[fa + 1]; ++k) {
-      const auto [gi, i, a] = incidence_[k];
-      if (corrections_[gi].empty()) continue;
-      const ConstraintGroup& g = groups_[gi];
-      const int NN = g.nodes_per, ND = NN * d;
-      const double* Hv = corrections_[gi].data() + static_cast<size_t>(i) * ND * ND;
+  const int d = d_;
+  for (size_t gi = 0; gi < groups_.size(); ++gi) {
+    ConstraintGroup& g = groups_[gi];
+    if (g.isQuadratic()) continue;
+    const int NN = g.nodes_per, ND = NN * d;
+    const std::vector<int>& positions = pair_position_[gi];
+    // Scatters Hvar_i into H_ff (subtracted) and into B = -H_fc E (added); elements of one
+    // colour share no node, so their scatters never touch the same entries.
+    const CorrectionSink scatter = [&](int i, const double* Hv) {
       const int* nodes = g.nodesOf(i);
-      for (int b = 0; b < NN; ++b) {
-        const int p = pair_position_[gi][(static_cast<size_t>(i) * NN + a) * NN + b];
-        if (p >= 0) {
-          for (int r = 0; r < d; ++r) {
-            double* row = values + outer[d * fa + r] + p;
-            const double* src = Hv + (a * d + r) * ND + b * d;
-            for (int j = 0; j < d; ++j) row[j] -= src[j];
+      for (int a = 0; a < NN; ++a) {
+        const int fa = free_index_[nodes[a]];
+        if (fa < 0) continue;
+        for (int b = 0; b < NN; ++b) {
+          const int p = positions[(static_cast<size_t>(i) * NN + a) * NN + b];
+          if (p >= 0) {
+            for (int r = 0; r < d; ++r) {
+              double* row = values + outer[d * fa + r] + p;
+              const double* src = Hv + (a * d + r) * ND + b * d;
+              for (int j = 0; j < d; ++j) row[j] -= src[j];
+            }
+          } else if (const int jc = contact_index_[nodes[b]]; jc >= 0) {
+            for (int r = 0; r < d; ++r)
+              for (int j = 0; j < d; ++j)
+                hessian_.B(d * fa + r, d * jc + j) += Hv[(a * d + r) * ND + b * d + j];
           }
-        } else if (const int jc = contact_index_[nodes[b]]; jc >= 0) {
-          for (int r = 0; r < d; ++r)
-            for (int j = 0; j < d; ++j)
-              hessian_.B(d * fa + r, d * jc + j) += Hv[(a * d + r) * ND + b * d + j];
         }
       }
-    }
+    };
+    for (const std::vector<int>& colour : colours_[gi])
+      hessianCorrections(g, X, colour, threads_, scatter);
   }
   return hessian_;
 }

@@ -76,6 +76,8 @@ class PdSystem {
   /// Assembles the exact Hessian at X (see PdHessian). The returned object lives in *this.
   const PdHessian& assembleHessian(SystemMode mode, const Eigen::MatrixXd& X);
 
+  /// The Hessian last assembled.
+  const PdHessian& hessian() const { return hessian_; }
   /// y = H x for dof vectors stacked as columns (parallel over rows when not nested).
   void multiplyHessian(const Eigen::MatrixXd& x, Eigen::MatrixXd& y) const;
   /// z = A_ff^{-1} r for dof-vector columns (the PD preconditioner), one CHOLMOD solve.
@@ -116,11 +118,9 @@ class PdSystem {
   // Hessian pattern: block-row structure of free nodes.
   PdHessian hessian_;
   Vector constant_values_step_, constant_values_static_;
-  Eigen::MatrixXd coupling_constant_;             // -L_fc (x) I
-  std::vector<std::vector<int>> pair_position_;   // per group: count*NN*NN, -1 if absent
-  std::vector<int> incidence_start_;              // per free node
-  std::vector<std::array<int, 3>> incidence_;     // (group, constraint, local node)
-  std::vector<std::vector<double>> corrections_;  // per group Hvar blocks
+  Eigen::MatrixXd coupling_constant_;                   // -L_fc (x) I
+  std::vector<std::vector<int>> pair_position_;         // per group: count*NN*NN, -1 if absent
+  std::vector<std::vector<std::vector<int>>> colours_;  // per group: constraints by colour
 };
 
 }  // namespace softafford::pd

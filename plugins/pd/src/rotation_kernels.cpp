@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 namespace softafford::pd {
@@ -21,6 +22,24 @@ Mat2 polarRotation2(const Mat2& F, double* trace_s) {
 }
 
 namespace {
+
+// Solves M w = g for a symmetric M by cofactors; false unless M is positive definite
+// (Sylvester's criterion on the leading minors, each above `floor`).
+bool solveSpd3(const Mat3& M, const Eigen::Vector3d& g, double floor, Eigen::Vector3d& w) {
+  const double m00 = M(0, 0), m01 = M(0, 1), m02 = M(0, 2), m11 = M(1, 1), m12 = M(1, 2),
+               m22 = M(2, 2);
+  const double c00 = m11 * m22 - m12 * m12, c01 = m02 * m12 - m01 * m22,
+               c02 = m01 * m12 - m02 * m11;
+  const double minor2 = m00 * m11 - m01 * m01;
+  const double det = m00 * c00 + m01 * c01 + m02 * c02;
+  if (!(m00 > floor && minor2 > floor * floor && det > floor * floor * floor)) return false;
+  const double c11 = m00 * m22 - m02 * m02, c12 = m01 * m02 - m00 * m12;
+  const double inv = 1.0 / det;
+  w(0) = (c00 * g(0) + c01 * g(1) + c02 * g(2)) * inv;
+  w(1) = (c01 * g(0) + c11 * g(1) + c12 * g(2)) * inv;
+  w(2) = (c02 * g(0) + c12 * g(1) + minor2 * g(2)) * inv;
+  return true;
+}
 
 Mat3 rotationFromSvd(const Mat3& F) {
   Eigen::JacobiSVD<Mat3> svd(F, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -49,12 +68,7 @@ Mat3 polarRotation3(const Mat3& F, Eigen::Quaterniond& q) {
     if (trace <= 0.0 && iteration == 0) break;  // warm start far off: use the SVD
     Eigen::Vector3d w;
     const Mat3 Hm = trace * Mat3::Identity() - S;
-    Eigen::LLT<Mat3> llt(Hm);
-    if (llt.info() == Eigen::Success && Hm.diagonal().minCoeff() > 1e-12 * scale) {
-      w = llt.solve(g);
-    } else {
-      w = g / (std::abs(trace) + 1e-12 * scale);
-    }
+    if (!solveSpd3(Hm, g, 1e-12 * scale, w)) w = g / (std::abs(trace) + 1e-12 * scale);
     double angle = w.norm();
     if (angle < 1e-15) {
       converged = true;
@@ -96,17 +110,70 @@ Svd2 signedSvd2(const Mat2& F) {
   return out;
 }
 
-Svd3 signedSvd3(const Mat3& F, const Mat3& R) {
+bool symmetricEigen3(const Mat3& S, Eigen::Quaterniond& warm, Mat3& V, Eigen::Vector3d& lambda) {
+  warm.normalize();
+  V = warm.toRotationMatrix();
+  Mat3 D = V.transpose() * S * V;
+  const double scale = S.norm();
+  bool converged = scale == 0.0;
+  for (int sweep = 0; sweep < 12 && !converged; ++sweep) {
+    const double off = D(0, 1) * D(0, 1) + D(0, 2) * D(0, 2) + D(1, 2) * D(1, 2);
+    if (off <= (1e-15 * scale) * (1e-15 * scale)) {
+      converged = true;
+      break;
+    }
+    for (int p = 0; p < 2; ++p)
+      for (int q = p + 1; q < 3; ++q) {
+        const double apq = D(p, q);
+        if (apq == 0.0) continue;
+        // Rotation in the (p, q) plane zeroing D(p, q) (Golub & Van Loan, Alg. 8.5.1).
+        const double tau = (D(q, q) - D(p, p)) / (2.0 * apq);
+        const double t = (tau >= 0.0 ? 1.0 : -1.0) / (std::abs(tau) + std::sqrt(1.0 + tau * tau));
+        const double cs = 1.0 / std::sqrt(1.0 + t * t), sn = t * cs;
+        for (int k = 0; k < 3; ++k) {  // D <- D J (columns p, q)
+          const double dkp = D(k, p), dkq = D(k, q);
+          D(k, p) = cs * dkp - sn * dkq;
+          D(k, q) = sn * dkp + cs * dkq;
+        }
+        for (int k = 0; k < 3; ++k) {  // D <- J^T D (rows p, q)
+          const double dpk = D(p, k), dqk = D(q, k);
+          D(p, k) = cs * dpk - sn * dqk;
+          D(q, k) = sn * dpk + cs * dqk;
+        }
+        for (int k = 0; k < 3; ++k) {  // V <- V J
+          const double vkp = V(k, p), vkq = V(k, q);
+          V(k, p) = cs * vkp - sn * vkq;
+          V(k, q) = sn * vkp + cs * vkq;
+        }
+      }
+  }
+  lambda = D.diagonal();
+  warm = Eigen::Quaterniond(V);
+  return converged;
+}
+
+Svd3 signedSvd3(const Mat3& F, const Mat3& R, Eigen::Quaterniond* warm) {
   Svd3 out;
   const Mat3 X = R.transpose() * F;
   const Mat3 S = 0.5 * (X + X.transpose());
-  Eigen::SelfAdjointEigenSolver<Mat3> eig(S);
-  const Mat3& E = eig.eigenvectors();
-  const Eigen::Vector3d& lambda = eig.eigenvalues();  // ascending
-  out.s = Eigen::Vector3d(lambda(2), lambda(1), lambda(0));
-  out.V.col(0) = E.col(2);
-  out.V.col(1) = E.col(1);
-  out.V.col(2) = E.col(0);
+  Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
+  Eigen::Quaterniond& q = warm ? *warm : local;
+  Mat3 E;
+  Eigen::Vector3d lambda;
+  if (!symmetricEigen3(S, q, E, lambda)) {
+    Eigen::SelfAdjointEigenSolver<Mat3> eig(S);
+    E = eig.eigenvectors();
+    lambda = eig.eigenvalues();
+    if (E.determinant() < 0.0) E.col(0) = -E.col(0);
+    q = Eigen::Quaterniond(E);
+  }
+  // Sort descending; a column permutation keeps V a rotation up to the sign of one column.
+  int order[3] = {0, 1, 2};
+  std::sort(order, order + 3, [&](int a, int b) { return lambda(a) > lambda(b); });
+  for (int k = 0; k < 3; ++k) {
+    out.s(k) = lambda(order[k]);
+    out.V.col(k) = E.col(order[k]);
+  }
   if (out.V.determinant() < 0.0) out.V.col(2) = -out.V.col(2);
   out.U = R * out.V;
   return out;

@@ -45,8 +45,15 @@ struct Svd32 {
 };
 
 Svd2 signedSvd2(const Mat2& F);
-/// `R` is the polar rotation of F (from polarRotation3).
-Svd3 signedSvd3(const Mat3& F, const Mat3& R);
+/// `R` is the polar rotation of F (from polarRotation3). `warm` (optional) holds the
+/// eigenvectors of the previous call for this element as a quaternion and is updated.
+Svd3 signedSvd3(const Mat3& F, const Mat3& R, Eigen::Quaterniond* warm = nullptr);
+
+/// Eigen-decomposition S = V diag(lambda) V^T of a symmetric 3x3 matrix by cyclic Jacobi
+/// rotations starting from the rotation `warm` (updated to V; V is a proper rotation,
+/// lambda unsorted). Quadratically convergent; a warm start from a nearby S needs one or two
+/// sweeps. Returns false if 12 sweeps did not reach an off-diagonal norm of 1e-15 ||S||.
+bool symmetricEigen3(const Mat3& S, Eigen::Quaterniond& warm, Mat3& V, Eigen::Vector3d& lambda);
 Svd32 svd32(const Mat32& F);
 
 }  // namespace softafford::pd

@@ -1,0 +1,43 @@
+#include "hessian_preconditioner.hpp"
+
+#include <algorithm>
+
+namespace softafford::pd {
+
+bool HessianPreconditioner::prepare(const Eigen::SparseMatrix<double, Eigen::RowMajor>& H) {
+  if (!stale_ && factor_.valid() && factor_.rows() == H.rows()) {
+    current_ = false;
+    return true;
+  }
+  return refresh(H);
+}
+
+bool HessianPreconditioner::refresh(const Eigen::SparseMatrix<double, Eigen::RowMajor>& H) {
+  const bool ok = factor_.factorizeSymmetric(H, analysed_);
+  analysed_ = true;
+  ++factorizations_;
+  stale_ = !ok;
+  current_ = ok;
+  extra_cost_ = 0.0;
+  return ok;
+}
+
+void HessianPreconditioner::recordSolve(int iterations, int columns,
+                                        Eigen::Index hessian_nonzeros) {
+  // One PCG iteration: a forward and a backward triangular solve (2 flops per entry of L each)
+  // and one product with H, per column.
+  const double per_iteration =
+      columns * (4.0 * factor_.factorNonzeros() + 2.0 * static_cast<double>(hessian_nonzeros));
+  extra_cost_ += std::max(iterations - 1, 0) * per_iteration;
+  if (extra_cost_ >= factor_.factorFlops()) stale_ = true;
+}
+
+void HessianPreconditioner::clear() {
+  factor_.clear();
+  analysed_ = false;
+  stale_ = true;
+  extra_cost_ = 0.0;
+  current_ = false;
+}
+
+}  // namespace softafford::pd

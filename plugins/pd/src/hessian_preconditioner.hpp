@@ -1,0 +1,51 @@
+// The `hessian` preconditioner of the sensitivity solves: a CHOLMOD factor of the exact PD
+// Hessian H_ff, kept across calls ("lagged") while it still preconditions well.
+//
+// Along a trajectory the Hessian changes little between control steps, so the factor of an
+// earlier H makes PCG converge in a few iterations. A fresh factor solves in one iteration;
+// each further iteration costs one solve with the factor and one product with H per column.
+// The factor is renewed (numeric only: the pattern of H_ff is fixed per contact set) once the
+// extra iterations spent since the last factorisation would have paid for a new one
+// (ski-rental rule, costs from CHOLMOD's flop counts), or at once if a solve with the old
+// factor does not converge. PCG enforces the tolerance of every solve, however old the factor.
+#pragma once
+
+#include <Eigen/SparseCore>
+#include <string>
+
+#include "cholmod_factor.hpp"
+
+namespace softafford::pd {
+
+class HessianPreconditioner {
+ public:
+  /// Ensures a factor for the next solve with Hessian H (d n_f square, symmetric): keeps the
+  /// current one unless it is missing or marked stale, else factorises H. Returns false (see
+  /// error()) if H is not positive definite; the caller then uses the PD-matrix preconditioner.
+  bool prepare(const Eigen::SparseMatrix<double, Eigen::RowMajor>& H);
+  /// Factorises H now (the old factor preconditioned too poorly).
+  bool refresh(const Eigen::SparseMatrix<double, Eigen::RowMajor>& H);
+  /// Records a solve of `columns` right-hand sides that took `iterations` PCG iterations;
+  /// marks the factor stale once the extra iterations have cost as much as a factorisation.
+  void recordSolve(int iterations, int columns, Eigen::Index hessian_nonzeros);
+  /// True if the factor is of the matrix passed to the last prepare()/refresh().
+  bool isCurrent() const { return current_; }
+  /// Number of numeric factorisations so far (diagnostics, benchmarks).
+  int factorizations() const { return factorizations_; }
+  /// Forgets the factor (the next prepare() factorises); keeps the symbolic analysis.
+  void markStale() { stale_ = true; }
+  /// Forgets everything, including the analysis (the sparsity pattern changed).
+  void clear();
+
+  void setThreads(int threads) { factor_.setThreads(threads); }
+  const CholmodFactor& factor() const { return factor_; }
+  const std::string& error() const { return factor_.error(); }
+
+ private:
+  CholmodFactor factor_;
+  bool analysed_ = false, stale_ = true, current_ = false;
+  int factorizations_ = 0;
+  double extra_cost_ = 0.0;  ///< flops of iterations beyond the first since the factorisation
+};
+
+}  // namespace softafford::pd
