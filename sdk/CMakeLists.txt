@@ -7,6 +7,8 @@ target_include_directories(softafford_sdk PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(softafford_sdk PUBLIC Eigen3::Eigen Threads::Threads)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(softafford_sdk PRIVATE OpenMP::OpenMP_CXX)  # serial_linear_algebra.cpp
 set_target_properties(softafford_sdk PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
   EXPORT_NAME sdk)

@@ -200,24 +200,38 @@ TEST(PdPhysics, TotalStrainEnergyOfAUniformStretch) {
   EXPECT_NEAR(model.totalStrainEnergy(), 0.5 * 0.01 * 0.04, 1e-15);
 }
 
+// One and two threads give the same steps and Jacobians, with both preconditioners. The box
+// is large enough (1,344 free dofs) for the Jacobian columns to be solved on two threads at
+// once, with supernodal (BLAS) factors: this caught OpenBLAS' serial build, which is not safe
+// to call from two threads at once (PCG then stalled at its iteration limit).
 TEST(PdPhysics, OneAndTwoThreadsAgree) {
-  const Mesh mesh = makeBox(0.04, 0.02, 0.02, 0.01);
-  Matrix J[2];
-  Vector q[2];
-  for (int t = 0; t < 2; ++t) {
-    PdSettings s = tightSettings();
-    s.threads = t + 1;
-    s.gravity = Vector3(0, 0, -9.81);
-    PdModel model(mesh, nodesAt(mesh, 0, 0.0), s);
-    const NodeList tip = nodesAt(mesh, 0, 0.04);
-    model.setContacts({tip.front(), tip.back()});
-    Vector a = Vector::Constant(6, 1e-3);
-    ASSERT_TRUE(model.step(a).converged);
-    ASSERT_TRUE(model.jacobian(JacobianMode::Step, J[t]).converged);
-    q[t] = model.positions();
+  const Mesh mesh = makeBox(0.07, 0.07, 0.07, 0.01);
+  for (SensitivityPreconditioner p :
+       {SensitivityPreconditioner::PdMatrix, SensitivityPreconditioner::Hessian}) {
+    Matrix J[2];
+    Vector q[2];
+    for (int t = 0; t < 2; ++t) {
+      PdSettings s = tightSettings();
+      s.threads = t + 1;
+      s.gravity = Vector3(0, 0, -9.81);
+      s.jacobian.tolerance = 1e-10;
+      s.jacobian.preconditioner = p;
+      PdModel model(mesh, nodesAt(mesh, 2, 0.0), s);
+      const NodeList top = nodesAt(mesh, 2, 0.07);
+      model.setContacts({top.front(), top.back()});
+      ASSERT_GE(model.system().freeCount() * 3, 1000);
+      Vector a = Vector::Constant(6, 1e-3);
+      ASSERT_TRUE(model.step(a).converged);
+      for (int k = 0; k < 3; ++k) {  // the Hessian factor is reused on the later calls
+        ASSERT_TRUE(model.step(a).converged);
+        const SolveReport r = model.jacobian(JacobianMode::Step, J[t]);
+        ASSERT_TRUE(r.converged) << r.message << " (" << t + 1 << " threads)";
+      }
+      q[t] = model.positions();
+    }
+    EXPECT_LT((q[0] - q[1]).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((J[0] - J[1]).cwiseAbs().maxCoeff(), 1e-8);
   }
-  EXPECT_LT((q[0] - q[1]).cwiseAbs().maxCoeff(), 1e-13);
-  EXPECT_LT((J[0] - J[1]).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(PdErrors, BadContactsAndActionsAreReported) {

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "softafford/config_error.hpp"
+#include "softafford/serial_linear_algebra.hpp"
 
 namespace softafford::fem {
 
@@ -192,6 +193,7 @@ void FemModel::assemble(const Vector& q, const Vector* inertia_target, bool hess
 }
 
 bool FemModel::factorize(const SparseMatrix& hff) {
+  const SerialLinearAlgebra serial;  // CHOLMOD's and OpenBLAS' teams oversubscribe the cores
   if (!pattern_analysed_) {
     cholesky_.analyzePattern(hff);
     pattern_analysed_ = true;
@@ -253,6 +255,7 @@ SolveReport FemModel::linearise(bool inertia, Assembly& assembly) {
 Matrix FemModel::solveFree(const Matrix& B) {
   if (B.rows() == 0) return B;
   if (lu_) return lu_->solve(B);
+  const SerialLinearAlgebra serial;
   return cholesky_.solve(B);
 }
 

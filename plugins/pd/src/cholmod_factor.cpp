@@ -1,6 +1,6 @@
 #include "cholmod_factor.hpp"
 
-#include <omp.h>
+#include "softafford/serial_linear_algebra.hpp"
 
 #include <cstring>
 #include <stdexcept>
@@ -12,8 +12,9 @@ void quietCommon(cholmod_common& c) {
   cholmod_start(&c);
   c.print = 0;
   // Supernodal where the factor is dense enough to pay for BLAS-3 (CHOLMOD's flop-per-entry
-  // switch), simplicial otherwise. Fast with an optimised BLAS (OpenBLAS, installed by
-  // scripts/install-deps); the reference BLAS makes supernodal factors several times slower.
+  // switch), simplicial otherwise. Fast with an optimised BLAS (OpenBLAS' OpenMP build,
+  // installed by scripts/install-deps: thread-safe when solves run on several threads at
+  // once, unlike its serial build); the reference BLAS makes supernodal factors ~3x slower.
   c.supernodal = CHOLMOD_AUTO;
   c.supernodal_switch = 150;  // 2D Hessians (~60 flops per entry) are faster simplicial
   // LL' also for simplicial factors: CHOLMOD's simplicial LDL' accepts negative pivots, so an
@@ -21,27 +22,6 @@ void quietCommon(cholmod_common& c) {
   c.final_ll = 1;
   c.error_handler = nullptr;
 }
-
-// Limits the OpenMP team CHOLMOD opens inside its calls for the lifetime of this object.
-// cholmod_super_numeric asks for a fixed team of 4 threads (CHOLMOD_OMP_NUM_THREADS, set when
-// CHOLMOD was built); with one thread requested, parallel regions are made inactive instead.
-class ScopedOmpThreads {
- public:
-  explicit ScopedOmpThreads(int threads)
-      : saved_threads_(omp_get_max_threads()), saved_levels_(omp_get_max_active_levels()) {
-    omp_set_num_threads(threads);
-    if (threads <= 1) omp_set_max_active_levels(0);
-  }
-  ~ScopedOmpThreads() {
-    omp_set_max_active_levels(saved_levels_);
-    omp_set_num_threads(saved_threads_);
-  }
-  ScopedOmpThreads(const ScopedOmpThreads&) = delete;
-  ScopedOmpThreads& operator=(const ScopedOmpThreads&) = delete;
-
- private:
-  int saved_threads_, saved_levels_;
-};
 
 // A compressed sparse matrix (column-major, or row-major read as its transpose) as a
 // symmetric CHOLMOD matrix of which the lower triangle is read.
@@ -120,7 +100,7 @@ bool CholmodFactor::factorizeSymmetric(const Eigen::SparseMatrix<double, Eigen::
 bool CholmodFactor::factorizeView(cholmod_sparse& view, bool reuse_analysis) {
   error_.clear();
   numeric_ = false;
-  const ScopedOmpThreads team(threads_);
+  const SerialLinearAlgebra serial;
   const bool reuse = reuse_analysis && factor_ && factor_->n == view.nrow;
   if (!reuse) release();
   if (view.nrow == 0) {
@@ -164,7 +144,7 @@ void CholmodFactor::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
     if (!shared_workspace_) shared_workspace_ = std::make_unique<Workspace>();
     workspace = shared_workspace_.get();
   }
-  const ScopedOmpThreads team(threads_);
+  const SerialLinearAlgebra serial;
   cholmod_dense b;
   std::memset(&b, 0, sizeof(b));
   b.nrow = static_cast<size_t>(B.rows());

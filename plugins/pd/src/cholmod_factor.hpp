@@ -1,7 +1,7 @@
 // A sparse Cholesky factorisation (CHOLMOD) of a symmetric positive definite matrix, factored
 // once and solved many times, possibly from several threads at once (each with its own
 // Workspace: CHOLMOD is thread-safe with one cholmod_common per thread; the factor is only
-// read while solving).
+// read while solving). CHOLMOD and its BLAS run on the calling thread.
 #pragma once
 
 #include <cholmod.h>
@@ -44,9 +44,6 @@ class CholmodFactor {
   /// ordering, symbolic factor) is reused, so only the numeric factorisation is done: A must
   /// then have the sparsity pattern of the matrix analysed before.
   bool factorizeSymmetric(const Eigen::SparseMatrix<double, Eigen::RowMajor>& A, bool same_pattern);
-  /// OpenMP threads CHOLMOD may use inside analysis, factorisation and solves (it otherwise
-  /// takes the process default, every core). Default 1.
-  void setThreads(int threads) { threads_ = threads < 1 ? 1 : threads; }
   /// Frees the factor (valid() is then false).
   void clear() { release(); }
   bool valid() const { return factor_ != nullptr && numeric_; }
@@ -68,7 +65,6 @@ class CholmodFactor {
   cholmod_factor* factor_ = nullptr;
   mutable std::unique_ptr<Workspace> shared_workspace_;
   int rows_ = 0;
-  int threads_ = 1;
   double factor_nonzeros_ = 0.0, factor_flops_ = 0.0;
   bool numeric_ = false;  ///< the numeric factorisation succeeded
   std::string error_;

@@ -37,7 +37,6 @@ class HessianPreconditioner {
   /// Forgets everything, including the analysis (the sparsity pattern changed).
   void clear();
 
-  void setThreads(int threads) { factor_.setThreads(threads); }
   const CholmodFactor& factor() const { return factor_; }
   const std::string& error() const { return factor_.error(); }
 

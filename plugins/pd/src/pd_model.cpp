@@ -66,7 +66,6 @@ void PdModel::initialise() {
   system_->setBoundary(fixed_, contacts_);
   for (int t = 0; t < settings_.threads; ++t)
     workspaces_.push_back(std::make_unique<CholmodFactor::Workspace>());
-  for (HessianPreconditioner& h : hessian_preconditioner_) h.setThreads(settings_.threads);
   reset();
 }
 

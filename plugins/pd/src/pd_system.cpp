@@ -57,8 +57,6 @@ PdSystem::PdSystem(int dimension, int node_count, std::vector<ConstraintGroup> g
     offset += g.count() * g.cols;
   }
   projection_rows_ = offset;
-  step_factor_.setThreads(threads_);
-  static_factor_.setThreads(threads_);
   buildConstantMatrices();
   setBoundary({}, {});
 }
