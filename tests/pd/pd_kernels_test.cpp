@@ -91,6 +91,26 @@ TEST(PdKernels, VolumeDerivativeMatchesFiniteDifferences) {
       }
 }
 
+// A rotation group with a fused volume term (strain weight 1, volume weight 2): the one
+// projection is the weighted mean of the two, and its derivative matches differences.
+TEST(PdKernels, FusedStrainAndVolumeIsTheWeightedMeanOfBoth) {
+  for (Shape s : {Shape{2, 2}, Shape{3, 3}, Shape{3, 2}})
+    for (auto [lo, hi] : {std::pair{1.0, 1.0}, std::pair{0.95, 1.05}})
+      for (unsigned seed = 1; seed <= 3; ++seed) {
+        ConstraintGroup fused = group(ProjectionKind::Rotation, s.d, s.K, lo, hi);
+        fused.weight = {3.0};
+        fused.volume_weight = {2.0};
+        const ConstraintGroup rotation = group(ProjectionKind::Rotation, s.d, s.K);
+        const ConstraintGroup volume = group(ProjectionKind::Volume, s.d, s.K, lo, hi);
+        const Eigen::MatrixXd F = randomF(s.d, s.K, 0.25, seed);
+        const Eigen::MatrixXd expected =
+            (projectOne(rotation, 0, F, nullptr) + 2.0 * projectOne(volume, 0, F, nullptr)) / 3.0;
+        EXPECT_LT((projectOne(fused, 0, F, nullptr) - expected).norm(), 1e-13);
+        EXPECT_LT(derivativeError(fused, F), 1e-7)
+            << s.d << "x" << s.K << " range [" << lo << ", " << hi << "] seed " << seed;
+      }
+}
+
 TEST(PdKernels, VolumeDerivativeOnTheManifoldIsTheTangentProjector) {
   // F with det F = 1 exactly: range [1, 1] must not give the identity.
   const ConstraintGroup g = group(ProjectionKind::Volume, 2, 2);

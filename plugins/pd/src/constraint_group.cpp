@@ -207,8 +207,9 @@ struct Kernel {
     }
   }
 
+  // `rotation` (3x3 only, optional): the polar rotation of F, if already known.
   static MatF volume(const MatF& F, double lo, double hi, Eigen::Quaterniond* warm,
-                     Eigen::Quaterniond* warm_eigen, MatDP* dP) {
+                     Eigen::Quaterniond* warm_eigen, MatDP* dP, const MatF* rotation = nullptr) {
     const double p = product(F);
     // Inside a band the projection is the identity; an equality (lo == hi) always uses the
     // manifold projection, whose derivative on the manifold is the tangent projector.
@@ -226,7 +227,7 @@ struct Kernel {
     } else if constexpr (D == 3 && K == 3) {
       Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
       Eigen::Quaterniond& q = warm ? *warm : local;
-      const Mat3 R = polarRotation3(F, q);
+      const Mat3 R = rotation ? *rotation : polarRotation3(F, q);
       const Svd3 svd = signedSvd3(F, R, warm_eigen);
       U = svd.U, V = svd.V, s = svd.s;
     } else {
@@ -238,16 +239,34 @@ struct Kernel {
     return U * sp.h.asDiagonal() * V.transpose();
   }
 
+  // A rotation group with a volume term on the same elements (g.volume_weight): one
+  // projection P = (w_s R + w_v P_v) / w of weight w = w_s + w_v, which gives the same global
+  // matrix, right-hand side and Hessian as the two terms, sharing F and its polar rotation.
+  static MatF strainAndVolume(const ConstraintGroup& g, int i, const MatF& F,
+                              Eigen::Quaterniond* warm, Eigen::Quaterniond* warm_eigen, MatDP* dP,
+                              double* energy) {
+    const double w = g.weight[i], wv = g.volume_weight[i], ws = w - wv;
+    MatDP dR, dV;
+    const MatF R = rotation(F, warm, dP ? &dR : nullptr);
+    const MatF Pv = volume(F, g.range_min, g.range_max, warm, warm_eigen, dP ? &dV : nullptr, &R);
+    if (energy) *energy = 0.5 * ws * (F - R).squaredNorm() + 0.5 * wv * (F - Pv).squaredNorm();
+    if (dP) *dP = (ws * dR + wv * dV) / w;
+    return (ws * R + wv * Pv) / w;
+  }
+
+  // P(F) of constraint i, its derivative (if dP) and its energy w/2 ||F - P||^2 (if energy;
+  // the sum over both terms for a fused strain and volume constraint).
   static MatF project(const ConstraintGroup& g, int i, const MatF& F, Eigen::Quaterniond* warm,
-                      Eigen::Quaterniond* warm_eigen, MatDP* dP) {
+                      Eigen::Quaterniond* warm_eigen, MatDP* dP, double* energy = nullptr) {
     if constexpr (K != 1) {
-      switch (g.kind) {
-        case ProjectionKind::Rotation:
-          return rotation(F, warm, dP);
-        case ProjectionKind::Volume:
-          return volume(F, g.range_min, g.range_max, warm, warm_eigen, dP);
-        case ProjectionKind::Bending:
-          break;
+      if (g.kind == ProjectionKind::Rotation && !g.volume_weight.empty())
+        return strainAndVolume(g, i, F, warm, warm_eigen, dP, energy);
+      if (g.kind != ProjectionKind::Bending) {
+        const MatF P = g.kind == ProjectionKind::Rotation
+                           ? rotation(F, warm, dP)
+                           : volume(F, g.range_min, g.range_max, warm, warm_eigen, dP);
+        if (energy) *energy = 0.5 * g.weight[i] * (F - P).squaredNorm();
+        return P;
       }
     }
     MatF P = MatF::Zero();
@@ -261,6 +280,7 @@ struct Kernel {
         if (dP) *dP = (n0 / len) * (MatDP::Identity() - e * e.transpose());
       }
     }
+    if (energy) *energy = 0.5 * g.weight[i] * (F - P).squaredNorm();
     return P;
   }
 };
@@ -273,13 +293,16 @@ bool prepareWarmStarts(ConstraintGroup& g) {
   if (!use_warm) return false;
   const size_t count = static_cast<size_t>(g.count());
   if (g.warm.size() != count) g.warm.assign(count, Eigen::Quaterniond::Identity());
-  if (g.kind == ProjectionKind::Volume && g.warm_eigen.size() != count)
+  if ((g.kind == ProjectionKind::Volume || !g.volume_weight.empty()) &&
+      g.warm_eigen.size() != count)
     g.warm_eigen.assign(count, Eigen::Quaterniond::Identity());
   return true;
 }
 
 inline Eigen::Quaterniond* warmEigen(ConstraintGroup& g, int i, bool use_warm) {
-  return use_warm && g.kind == ProjectionKind::Volume ? &g.warm_eigen[i] : nullptr;
+  return use_warm && (g.kind == ProjectionKind::Volume || !g.volume_weight.empty())
+             ? &g.warm_eigen[i]
+             : nullptr;
 }
 
 template <int D, int K, int NN>
@@ -297,9 +320,10 @@ double projectAll(ConstraintGroup& g, const Eigen::MatrixXd& X, Eigen::MatrixXd*
     Eigen::Matrix<double, NN, D> Xe;
     for (int a = 0; a < NN; ++a) Xe.row(a) = X.row(nodes[a]);
     const typename Ker::MatF F = Xe.transpose() * G;
-    const typename Ker::MatF P =
-        Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, warmEigen(g, i, use_warm), nullptr);
-    energy += 0.5 * g.weight[i] * (F - P).squaredNorm();
+    double element_energy = 0.0;
+    const typename Ker::MatF P = Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr,
+                                              warmEigen(g, i, use_warm), nullptr, &element_energy);
+    energy += element_energy;
     if (Pstack) Pstack->block(row_offset + i * K, 0, K, D) = P.transpose();
   }
   return energy;

@@ -9,6 +9,10 @@
 //             (volume for tets, area for triangles);
 //   Bending:  F = e is the 3x1 cot-weighted curvature vector of a hinge; P = n0 e/|e| with the
 //             rest norm n0 (P = 0 for flat rest hinges, so the energy is then quadratic).
+// A Rotation group may carry a volume term on the same elements (volume_weight non-empty):
+// element i then has the energy (w_i - v_i)/2 ||F - R||^2 + v_i/2 ||F - P_vol||^2, written as
+// one projection (w_i - v_i) R + v_i P_vol over w_i, so F and its polar rotation are computed
+// once and the element's Hessian block is scattered once.
 // The PD global matrix gets w_i G_i G_i^T per constraint (the same for every coordinate).
 #pragma once
 
@@ -29,7 +33,8 @@ struct ConstraintGroup {
   std::vector<int> nodes;                      ///< count * NN
   std::vector<double> G;                       ///< count * NN * K, each NN x K column-major
   std::vector<double> weight;                  ///< count, w_i (already including the rest measure)
-  double range_min = 1.0, range_max = 1.0;     ///< Volume only
+  std::vector<double> volume_weight;           ///< Rotation groups: v_i of a fused volume term
+  double range_min = 1.0, range_max = 1.0;     ///< Volume, or Rotation with volume_weight
   std::vector<double> rest_norm;               ///< Bending only: n0 per hinge
   std::vector<Eigen::Quaterniond> warm;        ///< warm starts of 3x3 polar decompositions
   std::vector<Eigen::Quaterniond> warm_eigen;  ///< Volume, tets: warm starts of V in F = U S V^T

@@ -51,8 +51,8 @@ MeshConstraints buildMeshConstraints(const Mesh& mesh, const MaterialSettings& m
     g->cols = K;
     g->nodes_per = NN;
   }
-  volume.range_min = material.volume_min;
-  volume.range_max = material.volume_max;
+  volume.range_min = strain.range_min = material.volume_min;
+  volume.range_max = strain.range_max = material.volume_max;
   const double strain_stiffness = material.strain_stiffness.value_or(2.0 * material.mu());
   const double volume_stiffness = material.volume_stiffness.value_or(K * material.lambda());
 
@@ -85,9 +85,15 @@ MeshConstraints buildMeshConstraints(const Mesh& mesh, const MaterialSettings& m
     out.shapes.measure.push_back(measure);
     const double V = measure * thickness;
     for (int a = 0; a < NN; ++a) out.node_mass(nodes[a]) += material.density * V / NN;
-    if (material.strain_enabled) appendConstraint(strain, nodes, G, strain_stiffness * V);
-    if (material.volume_enabled && volume_stiffness > 0.0)
+    const bool with_volume = material.volume_enabled && volume_stiffness > 0.0;
+    if (material.strain_enabled && with_volume) {  // one fused constraint (constraint_group.hpp)
+      appendConstraint(strain, nodes, G, (strain_stiffness + volume_stiffness) * V);
+      strain.volume_weight.push_back(volume_stiffness * V);
+    } else if (material.strain_enabled) {
+      appendConstraint(strain, nodes, G, strain_stiffness * V);
+    } else if (with_volume) {
       appendConstraint(volume, nodes, G, volume_stiffness * V);
+    }
   }
   if (strain.count() > 0) out.groups.push_back(std::move(strain));
   if (volume.count() > 0) out.groups.push_back(std::move(volume));
