@@ -204,28 +204,25 @@ TEST_P(PdJacobian, HessianPreconditionerMatchesFiniteDifferences) {
   EXPECT_LE(static_error, 1e-5);
 }
 
-TEST_P(PdJacobian, HessianFactorIsReusedAlongATrajectory) {
+TEST_P(PdJacobian, AnOldHessianFactorIsRenewedWhenItStopsHelping) {
   const Case c = make();
   auto lagged = build(c), reference = build(c);
   lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
-  const int cycles = 12;
-  double worst = 0.0;
-  for (int k = 0; k < cycles; ++k) {
-    ASSERT_TRUE(lagged->step(c.small_action).converged);
-    ASSERT_TRUE(reference->step(c.small_action).converged);
-    ASSERT_EQ((lagged->positions() - reference->positions()).norm(), 0.0);
-    Matrix J_lagged, J_reference;
-    const SolveReport r = lagged->jacobian(JacobianMode::Step, J_lagged);
-    ASSERT_TRUE(r.converged) << r.message;
-    ASSERT_TRUE(reference->jacobian(JacobianMode::Step, J_reference).converged);
-    worst = std::max(worst, maxRelativeColumnError(J_lagged, J_reference));
+  Matrix J, J_reference;
+  ASSERT_TRUE(lagged->jacobian(JacobianMode::Step, J).converged);  // factor at rest
+  ASSERT_EQ(lagged->hessianFactorizations(JacobianMode::Step), 1);
+  for (int k = 0; k < 5; ++k) {  // far from rest
+    ASSERT_TRUE(lagged->step(c.large_action / 5.0).converged);
+    ASSERT_TRUE(reference->step(c.large_action / 5.0).converged);
   }
-  const int factorizations = lagged->hessianFactorizations(JacobianMode::Step);
-  std::printf("[%s] %d Jacobians with %d Hessian factorisations, worst difference %.3e\n", c.name,
-              cycles, factorizations, worst);
-  EXPECT_GE(factorizations, 1);
-  EXPECT_LT(factorizations, cycles);
-  EXPECT_LE(worst, 1e-9);
+  const SolveReport r = lagged->jacobian(JacobianMode::Step, J);
+  ASSERT_TRUE(r.converged) << r.message;
+  ASSERT_TRUE(reference->jacobian(JacobianMode::Step, J_reference).converged);
+  std::printf("[%s] old factor: %d PCG iterations, %d factorisations\n", c.name, r.iterations,
+              lagged->hessianFactorizations(JacobianMode::Step));
+  // The factor from rest does not reach 1e-12 within the iterations a factorisation costs.
+  EXPECT_EQ(lagged->hessianFactorizations(JacobianMode::Step), 2);
+  EXPECT_LE(maxRelativeColumnError(J, J_reference), 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -257,6 +254,43 @@ TEST(PdJacobianStructure, NonConvergenceIsReported) {
   EXPECT_FALSE(r.converged);
   EXPECT_FALSE(r.message.empty());
   EXPECT_GT(r.residual, 1e-14);
+}
+
+// Along a control trajectory (0.2 mm contact steps, the bench's set-up on a 512-node box)
+// the Hessian factor is kept for several cycles, and every Jacobian still meets the tolerance:
+// equal to the PD-preconditioned one to the tolerance. (On the tiny meshes above a
+// factorisation costs less than the extra iterations, so it is renewed nearly every call.)
+TEST(PdJacobianStructure, HessianFactorIsReusedAlongATrajectory) {
+  const Mesh mesh = makeBox(0.07, 0.07, 0.07, 0.01);
+  const NodeList top = nodesAt(mesh, 2, 0.07);
+  PdSettings s = tightSettings();
+  s.jacobian.tolerance = 1e-8;  // the plugin's default
+  auto lagged = std::make_unique<PdModel>(mesh, nodesAt(mesh, 2, 0.0), s);
+  auto reference = std::make_unique<PdModel>(mesh, nodesAt(mesh, 2, 0.0), s);
+  lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
+  for (PdModel* m : {lagged.get(), reference.get()}) m->setContacts({top.front(), top.back()});
+  Vector a(6);
+  a << -1e-4, 0.0, 2e-4, 0.0, 0.0, 2e-4;
+  const int cycles = 12;
+  double worst = 0.0;
+  int iterations = 0;
+  for (int k = 0; k < cycles; ++k) {
+    ASSERT_TRUE(lagged->step(a).converged);
+    ASSERT_TRUE(reference->step(a).converged);
+    ASSERT_EQ((lagged->positions() - reference->positions()).norm(), 0.0);
+    Matrix J_lagged, J_reference;
+    const SolveReport r = lagged->jacobian(JacobianMode::Step, J_lagged);
+    ASSERT_TRUE(r.converged) << r.message;
+    ASSERT_TRUE(reference->jacobian(JacobianMode::Step, J_reference).converged);
+    worst = std::max(worst, maxRelativeColumnError(J_lagged, J_reference));
+    iterations += r.iterations;
+  }
+  const int factorizations = lagged->hessianFactorizations(JacobianMode::Step);
+  std::printf("%d Jacobians: %d Hessian factorisations, %d PCG iterations, difference %.3e\n",
+              cycles, factorizations, iterations, worst);
+  EXPECT_GE(factorizations, 1);
+  EXPECT_LE(factorizations, cycles / 3);
+  EXPECT_LE(worst, 1e-6);
 }
 
 // Away from equilibrium (here a state squashed to half height with a wavy shear) the exact

@@ -22,13 +22,20 @@ bool HessianPreconditioner::refresh(const Eigen::SparseMatrix<double, Eigen::Row
   return ok;
 }
 
-void HessianPreconditioner::recordSolve(int iterations, int columns,
-                                        Eigen::Index hessian_nonzeros) {
+double HessianPreconditioner::iterationCost(int columns, Eigen::Index hessian_nonzeros) const {
   // One PCG iteration: a forward and a backward triangular solve (2 flops per entry of L each)
   // and one product with H, per column.
-  const double per_iteration =
-      columns * (4.0 * factor_.factorNonzeros() + 2.0 * static_cast<double>(hessian_nonzeros));
-  extra_cost_ += std::max(iterations - 1, 0) * per_iteration;
+  return columns * (4.0 * factor_.factorNonzeros() + 2.0 * static_cast<double>(hessian_nonzeros));
+}
+
+int HessianPreconditioner::iterationBudget(int columns, Eigen::Index hessian_nonzeros) const {
+  const double per_iteration = std::max(iterationCost(columns, hessian_nonzeros), 1.0);
+  return static_cast<int>(std::clamp(factor_.factorFlops() / per_iteration, 3.0, 1e6));
+}
+
+void HessianPreconditioner::recordSolve(int iterations, int columns,
+                                        Eigen::Index hessian_nonzeros) {
+  extra_cost_ += std::max(iterations - 1, 0) * iterationCost(columns, hessian_nonzeros);
   if (extra_cost_ >= factor_.factorFlops()) stale_ = true;
 }
 

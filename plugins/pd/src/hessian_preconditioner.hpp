@@ -6,8 +6,9 @@
 // each further iteration costs one solve with the factor and one product with H per column.
 // The factor is renewed (numeric only: the pattern of H_ff is fixed per contact set) once the
 // extra iterations spent since the last factorisation would have paid for a new one
-// (ski-rental rule, costs from CHOLMOD's flop counts), or at once if a solve with the old
-// factor does not converge. PCG enforces the tolerance of every solve, however old the factor.
+// (ski-rental rule, costs from CHOLMOD's flop counts), or within a solve once an old factor
+// has used as many iterations as a factorisation costs. PCG enforces the tolerance of every
+// solve, however old the factor.
 #pragma once
 
 #include <Eigen/SparseCore>
@@ -28,6 +29,9 @@ class HessianPreconditioner {
   /// Records a solve of `columns` right-hand sides that took `iterations` PCG iterations;
   /// marks the factor stale once the extra iterations have cost as much as a factorisation.
   void recordSolve(int iterations, int columns, Eigen::Index hessian_nonzeros);
+  /// PCG iterations with `columns` right-hand sides that cost as much as one factorisation
+  /// (at least 3): the budget of a solve with an older factor before it is renewed.
+  int iterationBudget(int columns, Eigen::Index hessian_nonzeros) const;
   /// True if the factor is of the matrix passed to the last prepare()/refresh().
   bool isCurrent() const { return current_; }
   /// Number of numeric factorisations so far (diagnostics, benchmarks).
@@ -45,6 +49,7 @@ class HessianPreconditioner {
   bool analysed_ = false, stale_ = true, current_ = false;
   int factorizations_ = 0;
   double extra_cost_ = 0.0;  ///< flops of iterations beyond the first since the factorisation
+  double iterationCost(int columns, Eigen::Index hessian_nonzeros) const;
 };
 
 }  // namespace softafford::pd

@@ -94,8 +94,16 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
     }
   }
   bool minres_used = false;
+  const int columns = static_cast<int>(B.cols());
+  const Index hessian_nonzeros = system_->hessian().H.nonZeros();
+  // An older factor gets as many iterations as a new factorisation would cost; then the
+  // Hessian is refactorised and the solve continues from where it stopped.
+  SensitivitySettings first = s;
+  if (lagged && !lagged->isCurrent())
+    first.max_iterations =
+        std::min(s.max_iterations, lagged->iterationBudget(columns, hessian_nonzeros));
   std::vector<KrylovStats> stats =
-      solveColumns(mode, B, X, s, lagged ? &lagged->factor() : nullptr, &minres_used);
+      solveColumns(mode, B, X, first, lagged ? &lagged->factor() : nullptr, &minres_used);
   auto allConverged = [&] {
     return std::all_of(stats.begin(), stats.end(),
                        [](const KrylovStats& k) { return k.converged; });
@@ -106,6 +114,7 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
     return worst;
   };
   int iterations = worstIterations();
+  int with_this_factor = iterations;
   if (lagged && !allConverged() && !lagged->isCurrent()) {
     // The old factor preconditioned too poorly: refactorise at this state and continue from X.
     if (lagged->refresh(system_->hessian().H)) {
@@ -116,10 +125,10 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
       report.method = "krylov-pd-fallback";
       stats = solveColumns(mode, B, X, s, nullptr, &minres_used);
     }
-    iterations += worstIterations();
+    with_this_factor = worstIterations();
+    iterations += with_this_factor;
   }
-  if (lagged)
-    lagged->recordSolve(iterations, static_cast<int>(B.cols()), system_->hessian().H.nonZeros());
+  if (lagged) lagged->recordSolve(with_this_factor, columns, hessian_nonzeros);
   if (minres_used) report.method += "+minres";
   report.iterations = iterations;
   report.converged = allConverged();
