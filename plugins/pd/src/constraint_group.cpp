@@ -19,6 +19,9 @@ namespace {
 // Below this many constraints a parallel region costs more than it saves (and, on a loaded
 // machine, a descheduled thread stalls the barrier).
 constexpr int kParallelMinimum = 2048;
+// The Hessian kernels run one colour at a time (tens to hundreds of elements, each a few
+// microseconds), so a smaller batch already pays for a parallel region.
+constexpr int kParallelColourMinimum = 64;
 
 // ---- volume projection in singular-value space -------------------------------------------
 
@@ -337,7 +340,7 @@ void hessianAll(ConstraintGroup& g, const Eigen::MatrixXd& X, const std::vector<
   const int count = static_cast<int>(elements.size());
   const bool use_warm = prepareWarmStarts<D, K>(g);
 #pragma omp parallel for num_threads(threads) \
-    schedule(static) if (threads > 1 && count >= kParallelMinimum)
+    schedule(static) if (threads > 1 && count >= kParallelColourMinimum)
   for (int k = 0; k < count; ++k) {
     const int i = elements[k];
     const int* nodes = g.nodesOf(i);
