@@ -30,7 +30,7 @@ double HessianPreconditioner::iterationCost(int columns, Eigen::Index hessian_no
 
 int HessianPreconditioner::iterationBudget(int columns, Eigen::Index hessian_nonzeros) const {
   const double per_iteration = std::max(iterationCost(columns, hessian_nonzeros), 1.0);
-  return static_cast<int>(std::clamp(factor_.factorFlops() / per_iteration, 3.0, 1e6));
+  return static_cast<int>(std::clamp(factor_.factorFlops() / per_iteration, 8.0, 1e6));
 }
 
 void HessianPreconditioner::recordSolve(int iterations, int columns,

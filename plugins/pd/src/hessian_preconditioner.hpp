@@ -30,7 +30,8 @@ class HessianPreconditioner {
   /// marks the factor stale once the extra iterations have cost as much as a factorisation.
   void recordSolve(int iterations, int columns, Eigen::Index hessian_nonzeros);
   /// PCG iterations with `columns` right-hand sides that cost as much as one factorisation
-  /// (at least 3): the budget of a solve with an older factor before it is renewed.
+  /// (at least 8: flops undercount simplicial factorisations, which run at a lower rate
+  /// than solves): the budget of a solve with an older factor before it is renewed.
   int iterationBudget(int columns, Eigen::Index hessian_nonzeros) const;
   /// True if the factor is of the matrix passed to the last prepare()/refresh().
   bool isCurrent() const { return current_; }
