@@ -332,6 +332,8 @@ ConfigError Value::errorAt(const std::string& key, const std::string& message,
   return ConfigError(Diagnostic{location_, childPath(path_, key), plugin, message});
 }
 
-std::string Value::formatReal(double x) { return formatRealText(x); }
+std::string Value::formatReal(double x) {
+  return formatRealText(x);
+}
 
 }  // namespace softafford
