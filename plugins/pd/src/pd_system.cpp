@@ -93,6 +93,7 @@ const Eigen::SparseMatrix<double>& PdSystem::fullMatrix(SystemMode mode) const {
 }
 
 void PdSystem::setBoundary(const std::vector<int>& fixed, const std::vector<int>& contacts) {
+  assembled_at_.resize(0, 0);  // the Hessian's pattern and coupling change
   prescribed_.assign(n_, 0);
   contact_index_.assign(n_, -1);
   for (int f : fixed) prescribed_[f] = 1;
@@ -319,6 +320,12 @@ Eigen::MatrixXd PdSystem::elasticGradient(const Eigen::MatrixXd& X,
 }
 
 const PdHessian& PdSystem::assembleHessian(SystemMode mode, const Eigen::MatrixXd& X) {
+  // A Jacobian and a VJP at the same state (the usual MPC call pair) share one assembly.
+  if (assembled_mode_ == mode && assembled_at_.rows() == X.rows() &&
+      assembled_at_.cols() == X.cols() && assembled_at_ == X)
+    return hessian_;
+  assembled_mode_ = mode;
+  assembled_at_ = X;
   const Vector& constant =
       mode == SystemMode::Step ? constant_values_step_ : constant_values_static_;
   std::copy(constant.data(), constant.data() + constant.size(), hessian_.H.valuePtr());

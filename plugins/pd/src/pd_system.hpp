@@ -73,7 +73,8 @@ class PdSystem {
   /// dE/dX = L X - S^T P on every node (n x d), given the projections at X.
   Eigen::MatrixXd elasticGradient(const Eigen::MatrixXd& X, const Eigen::MatrixXd& Pstack) const;
 
-  /// Assembles the exact Hessian at X (see PdHessian). The returned object lives in *this.
+  /// Assembles the exact Hessian at X (see PdHessian). The returned object lives in *this;
+  /// a call with the mode and positions of the previous one returns it unchanged.
   const PdHessian& assembleHessian(SystemMode mode, const Eigen::MatrixXd& X);
 
   /// The Hessian last assembled.
@@ -117,6 +118,8 @@ class PdSystem {
 
   // Hessian pattern: block-row structure of free nodes.
   PdHessian hessian_;
+  SystemMode assembled_mode_ = SystemMode::Step;
+  Eigen::MatrixXd assembled_at_;  // positions of the last assembly (empty: none)
   Vector constant_values_step_, constant_values_static_;
   Eigen::MatrixXd coupling_constant_;                   // -L_fc (x) I
   std::vector<std::vector<int>> pair_position_;         // per group: count*NN*NN, -1 if absent
