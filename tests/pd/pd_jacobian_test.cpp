@@ -256,6 +256,37 @@ TEST(PdJacobianStructure, NonConvergenceIsReported) {
   EXPECT_GT(r.residual, 1e-14);
 }
 
+// Along a smooth trajectory (the bench's set-up on the 441-node sheet: 0.2 mm contact steps)
+// the guess extrapolated from the last two Jacobians is taken when its residual is smaller:
+// the same Jacobian with fewer PCG iterations than from the last Jacobian alone.
+TEST(PdJacobianStructure, ExtrapolatedWarmStartNeedsFewerIterations) {
+  const Mesh mesh = makeRectangle(0.1, 0.1, 0.005);
+  const NodeList top = nodesAt(mesh, 1, 0.1);
+  PdSettings s = tightSettings();
+  s.jacobian.tolerance = 1e-8;
+  auto extrapolating = std::make_unique<PdModel>(mesh, nodesAt(mesh, 1, 0.0), s);
+  auto warm_only = std::make_unique<PdModel>(mesh, nodesAt(mesh, 1, 0.0), s);
+  Vector a(4);
+  a << -1e-4, 2e-4, 0.0, 2e-4;
+  SolveReport last[2];
+  Matrix J[2];
+  for (int k = 0; k < 12; ++k) {
+    if (k == 10) warm_only->clearWarmStart();  // cycle 12 then has one previous Jacobian only
+    int i = 0;
+    for (PdModel* m : {extrapolating.get(), warm_only.get()}) {
+      if (k == 0) m->setContacts({top.front(), top.back()});
+      ASSERT_TRUE(m->step(a).converged);
+      last[i] = m->jacobian(JacobianMode::Step, J[i]);
+      ASSERT_TRUE(last[i].converged) << last[i].message;
+      ++i;
+    }
+  }
+  std::printf("last cycle: %d PCG iterations extrapolated, %d from the last Jacobian\n",
+              last[0].iterations, last[1].iterations);
+  EXPECT_LE(last[0].iterations, last[1].iterations - 3);
+  EXPECT_LE(maxRelativeColumnError(J[0], J[1]), 1e-6);
+}
+
 // Along a control trajectory (0.2 mm contact steps, the bench's set-up on a 512-node box)
 // the Hessian factor is kept for several cycles, and every Jacobian still meets the tolerance:
 // equal to the PD-preconditioned one to the tolerance. (On the tiny meshes above a

@@ -85,7 +85,7 @@ void PdModel::setContacts(const NodeList& nodes) {
   }
   system_->setBoundary(fixed_, nodes);
   contacts_ = nodes;
-  for (Eigen::MatrixXd& w : warm_jacobian_) w.resize(0, 0);
+  clearWarmStart();
   for (HessianPreconditioner& h : hessian_preconditioner_) h.clear();  // new pattern of H_ff
 }
 

@@ -53,10 +53,12 @@ class PdModel : public DeformationModel {
   /// recordObjectiveTrace(true) was called (it costs one more local step).
   const std::vector<double>& lastObjectiveTrace() const { return trace_; }
   void recordObjectiveTrace(bool on) { record_trace_ = on; }
-  /// Jacobian solves start from the previous Jacobian of the same mode, and the `hessian`
-  /// preconditioner reuses an earlier factor; this forgets both.
+  /// Jacobian solves start from the previous Jacobian of the same mode (or its linear
+  /// extrapolation from the last two, whichever has the smaller residual), and the `hessian`
+  /// preconditioner reuses an earlier factor; this forgets all of them.
   void clearWarmStart() {
     for (Eigen::MatrixXd& w : warm_jacobian_) w.resize(0, 0);
+    for (Eigen::MatrixXd& w : older_jacobian_) w.resize(0, 0);
     for (HessianPreconditioner& h : hessian_preconditioner_) h.markStale();
   }
   /// Numeric factorisations of the Hessian preconditioner so far (step, static modes).
@@ -102,7 +104,8 @@ class PdModel : public DeformationModel {
   std::vector<double> trace_;
   bool record_trace_ = false;
   std::vector<std::unique_ptr<CholmodFactor::Workspace>> workspaces_;
-  Eigen::MatrixXd warm_jacobian_[2];  ///< last free rows of J per mode (initial guesses)
+  Eigen::MatrixXd warm_jacobian_[2];   ///< last free rows of J per mode (initial guesses)
+  Eigen::MatrixXd older_jacobian_[2];  ///< the one before (for the extrapolated guess)
   HessianPreconditioner hessian_preconditioner_[2];  ///< per mode (jacobian.preconditioner)
 };
 

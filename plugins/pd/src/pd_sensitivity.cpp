@@ -157,8 +157,23 @@ SolveReport PdModel::jacobian(JacobianMode mode, Matrix& J) {
   const PdHessian& hessian = system_->assembleHessian(sm, stateMatrix(q_));
   // Warm start from the last Jacobian of this mode (same contacts): the state usually moved
   // little since, so far fewer iterations are needed; the tolerance is enforced regardless.
-  Eigen::MatrixXd& Z = warm_jacobian_[sm == SystemMode::Step ? 0 : 1];
+  // Along a smooth trajectory the linear extrapolation from the last two is closer still; of
+  // the two guesses the one with the smaller residual is taken (one extra product with H).
+  const int k = sm == SystemMode::Step ? 0 : 1;
+  Eigen::MatrixXd& Z = warm_jacobian_[k];
+  Eigen::MatrixXd& older = older_jacobian_[k];
+  Eigen::MatrixXd last = Z;
+  if (Z.size() > 0 && older.rows() == Z.rows() && older.cols() == Z.cols()) {
+    const Index m = Z.cols();
+    Eigen::MatrixXd guesses(Z.rows(), 2 * m), products;
+    guesses << Z, 2.0 * Z - older;
+    system_->multiplyHessian(guesses, products);
+    const double kept = (hessian.B - products.leftCols(m)).norm();
+    const double extrapolated = (hessian.B - products.rightCols(m)).norm();
+    if (extrapolated < kept) Z = guesses.rightCols(m);
+  }
   SolveReport report = solveSensitivity(sm, hessian.B, Z, settings_.jacobian);
+  older = std::move(last);
   J.setZero(static_cast<Index>(d) * mesh_.nodeCount(), static_cast<Index>(d) * l);
   const std::vector<int>& free_nodes = system_->freeNodes();
   for (size_t f = 0; f < free_nodes.size(); ++f)
