@@ -2,6 +2,8 @@
 // contacts and markers: grasping, exact tool motion, markers, strain, frames, bad input.
 #include <gtest/gtest.h>
 
+#include "vtk_test_support.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -13,6 +15,8 @@
 
 namespace softafford::sim_tissue {
 namespace {
+
+using test::dataArray;
 
 namespace fs = std::filesystem;
 constexpr double kDt = 0.01;
@@ -178,17 +182,6 @@ std::string readFile(const fs::path& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-std::vector<double> dataArray(const std::string& text, const std::string& name) {
-  const std::size_t tag = text.find("Name=\"" + name + "\"");
-  if (tag == std::string::npos) return {};
-  const std::size_t begin = text.find('>', tag) + 1;
-  const std::size_t end = text.find("</DataArray>", begin);
-  std::istringstream numbers(text.substr(begin, end - begin));
-  std::vector<double> values;
-  for (double x; numbers >> x;) values.push_back(x);
-  return values;
 }
 
 TEST(SimTissueWorld, FramesAreReadableParaViewFiles) {

@@ -1,6 +1,8 @@
 // VTK output: the .vtu and .pvd files parse back to what was written.
 #include <gtest/gtest.h>
 
+#include "vtk_test_support.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -12,6 +14,8 @@
 
 namespace softafford {
 namespace {
+
+using test::dataArray;
 
 namespace fs = std::filesystem;
 
@@ -27,18 +31,6 @@ int attributeInt(const std::string& text, const std::string& name) {
   const std::regex pattern(name + "=\"([0-9]+)\"");
   if (!std::regex_search(text, match, pattern)) return -1;
   return std::stoi(match[1]);
-}
-
-// The numbers of <DataArray ... Name="name" ...> ... </DataArray>.
-std::vector<double> dataArray(const std::string& text, const std::string& name) {
-  const std::size_t tag = text.find("Name=\"" + name + "\"");
-  if (tag == std::string::npos) return {};
-  const std::size_t begin = text.find('>', tag) + 1;
-  const std::size_t end = text.find("</DataArray>", begin);
-  std::istringstream numbers(text.substr(begin, end - begin));
-  std::vector<double> values;
-  for (double x; numbers >> x;) values.push_back(x);
-  return values;
 }
 
 class VtkWriterTest : public ::testing::Test {

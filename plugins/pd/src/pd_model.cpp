@@ -6,6 +6,7 @@
 #include <string>
 
 #include "krylov.hpp"
+#include "message_format.hpp"
 #include "softafford/config_error.hpp"
 #include "softafford/mesh_io.hpp"
 #include "softafford/node_selection.hpp"
@@ -13,11 +14,6 @@
 namespace softafford::pd {
 
 namespace {
-std::string str(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", x);
-  return buffer;
-}
 
 Mesh meshFromParams(const Value& params) {
   return buildMesh(params.at("mesh"));
@@ -207,8 +203,8 @@ SolveReport PdModel::localGlobal(SystemMode mode, const Eigen::MatrixXd* Y, Eige
   if (system_->freeCount() == 0) report.converged = true;
   if (!report.converged)
     report.message = "pd: local/global stopped after " + std::to_string(report.iterations) +
-                     " iterations with a nodal change of " + str(report.residual) +
-                     " m > tolerance " + str(it.tolerance) + " m";
+                     " iterations with a nodal change of " + shortNumber(report.residual) +
+                     " m > tolerance " + shortNumber(it.tolerance) + " m";
   return report;
 }
 
@@ -274,7 +270,7 @@ SolveReport PdModel::newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::Ma
     if (!accepted) {
       report.residual = step_max;
       report.message = "pd: Newton line search failed after " + std::to_string(k) +
-                       " iterations (step " + str(step_max) + " m)";
+                       " iterations (step " + shortNumber(step_max) + " m)";
       break;
     }
     X = X_trial;
@@ -289,8 +285,8 @@ SolveReport PdModel::newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::Ma
   if (fallbacks > 0) report.method = "newton+pd-steps";
   if (!report.converged && report.message.empty())
     report.message = "pd: Newton stopped after " + std::to_string(report.iterations) +
-                     " iterations with a nodal change of " + str(report.residual) +
-                     " m > tolerance " + str(it.tolerance) + " m";
+                     " iterations with a nodal change of " + shortNumber(report.residual) +
+                     " m > tolerance " + shortNumber(it.tolerance) + " m";
   return report;
 }
 

@@ -7,17 +7,13 @@
 #include <string>
 
 #include "krylov.hpp"
+#include "message_format.hpp"
 #include "pd_model.hpp"
 #include "softafford/config_error.hpp"
 
 namespace softafford::pd {
 
 namespace {
-std::string str(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", x);
-  return buffer;
-}
 SystemMode systemMode(JacobianMode mode) {
   return mode == JacobianMode::Step ? SystemMode::Step : SystemMode::Static;
 }
@@ -137,8 +133,9 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
     bool diverged = false;
     for (const KrylovStats& st : stats) diverged = diverged || st.diverged;
     report.message = "pd: " + report.method + " sensitivity solve did not reach the relative " +
-                     "residual " + str(s.tolerance) + " in " + std::to_string(s.max_iterations) +
-                     " iterations (worst residual " + str(report.residual) + ")";
+                     "residual " + shortNumber(s.tolerance) + " in " +
+                     std::to_string(s.max_iterations) + " iterations (worst residual " +
+                     shortNumber(report.residual) + ")";
     if (diverged)
       report.message +=
           "; the fixed-point iteration diverges (spectral radius of A^{-1} dA "
