@@ -78,7 +78,9 @@ Mat3 polarRotation3(const Mat3& F, Eigen::Quaterniond& q) {
       w *= 1.0 / angle;
       angle = 1.0;
     }
-    q = q * Eigen::Quaterniond(Eigen::AngleAxisd(angle, w / angle));
+    // Retraction by the Cayley-like quaternion (1, w/2): exact to first order in w, so the
+    // Newton iteration stays quadratic, and no sine or cosine is needed.
+    q = q * Eigen::Quaterniond(1.0, 0.5 * w(0), 0.5 * w(1), 0.5 * w(2));
     q.normalize();
     R = q.toRotationMatrix();
     if (angle < 1e-9) {  // quadratic convergence: the next correction is below round-off
