@@ -5,6 +5,7 @@
 // relative residual 1e-8), E = 1e4 Pa, nu = 0.4, rho = 1000 kg/m^3, dt = 0.01 s.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -119,20 +120,39 @@ void stepJacobianBench(benchmark::State& state, const BenchCase& c, int threads)
 
 // Control cycles along a trajectory (the state moves on each step, as in MPC): step, then the
 // Jacobian warm-started from the previous cycle's. Restarts from the fixture's state every
-// 100 cycles.
+// 100 cycles. The counters split a cycle's wall time (ms): the step, the Hessian assembly at
+// the new state, and the Jacobian solve given that assembly.
 void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads) {
+  using Clock = std::chrono::steady_clock;
   Fixture& f = fixture(c, threads);
+  const int d = c.mesh.dimension, n = c.mesh.nodeCount();
   Matrix J;
+  Eigen::MatrixXd X(n, d);
   f.model->setState(f.q0, f.v0);
   f.model->clearWarmStart();
   int cycle = 0;
-  double krylov = 0.0;
+  double krylov = 0.0, pd = 0.0, step_s = 0.0, assembly_s = 0.0, jacobian_s = 0.0;
   for (auto _ : state) {
     if (++cycle % 100 == 0) f.model->setState(f.q0, f.v0);
-    f.model->step(f.action);
+    const auto t0 = Clock::now();
+    pd += f.model->step(f.action).iterations;
+    const auto t1 = Clock::now();
+    const Vector& q = f.model->positions();
+    for (int i = 0; i < n; ++i) X.row(i) = q.segment(d * i, d).transpose();
+    f.model->system().assembleHessian(SystemMode::Step, X);  // jacobian() reuses it
+    const auto t2 = Clock::now();
     krylov += f.model->jacobian(JacobianMode::Step, J).iterations;
+    const auto t3 = Clock::now();
+    step_s += std::chrono::duration<double>(t1 - t0).count();
+    assembly_s += std::chrono::duration<double>(t2 - t1).count();
+    jacobian_s += std::chrono::duration<double>(t3 - t2).count();
   }
-  state.counters["krylov_iterations"] = krylov / std::max(cycle, 1);
+  const double cycles = std::max(cycle, 1);
+  state.counters["krylov_iterations"] = krylov / cycles;
+  state.counters["pd_iterations"] = pd / cycles;
+  state.counters["step_ms"] = 1e3 * step_s / cycles;
+  state.counters["hessian_ms"] = 1e3 * assembly_s / cycles;
+  state.counters["jacobian_ms"] = 1e3 * jacobian_s / cycles;
 }
 
 }  // namespace
