@@ -348,5 +348,41 @@ TEST(PdJacobianStructure, IndefiniteHessianFallsBackToThePdPreconditioner) {
   EXPECT_LE(maxRelativeColumnError(J, J_reference), 1e-9);
 }
 
+// An H that stays indefinite is retried after 1, 2, 4, ... calls, not on every call; once the
+// state is healthy again the Hessian preconditioner comes back.
+TEST(PdJacobianStructure, AnIndefiniteHessianIsNotRefactorisedOnEveryCall) {
+  const Case c = square2d();
+  Vector q = c.mesh.rest;
+  for (Index i = 0; i < q.size(); i += 2) {
+    q(i + 1) *= 0.5;
+    q(i) += 0.02 * std::sin(40.0 * q(i + 1));
+  }
+  auto lagged = build(c), reference = build(c);
+  lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
+  lagged->setState(q, Vector::Zero(q.size()));
+  reference->setState(q, Vector::Zero(q.size()));
+  Matrix J, J_reference;
+  ASSERT_TRUE(reference->jacobian(JacobianMode::Static, J_reference).converged);
+  for (int call = 1; call <= 11; ++call) {
+    const SolveReport r = lagged->jacobian(JacobianMode::Static, J);
+    ASSERT_TRUE(r.converged) << r.message;
+    // (+minres where PCG meets negative curvature; warm-started calls may converge first)
+    EXPECT_EQ(r.method.rfind("krylov-pd-fallback", 0), 0u) << r.method << ", call " << call;
+    EXPECT_LE(maxRelativeColumnError(J, J_reference), 1e-9) << "call " << call;
+  }
+  // Attempts at calls 1, 3, 6 and 11 (skips of 1, 2 and 4 calls between them).
+  EXPECT_EQ(lagged->hessianFactorizations(JacobianMode::Static), 4);
+  lagged->setState(c.mesh.rest, Vector::Zero(q.size()));
+  std::string method;
+  int calls = 0;
+  while (method != "krylov-hessian" && calls < 10) {
+    method = lagged->jacobian(JacobianMode::Static, J).method;
+    ++calls;
+  }
+  EXPECT_EQ(method, "krylov-hessian");
+  EXPECT_EQ(calls, 9);  // the 8 calls skipped after the fourth failure, then a success
+  EXPECT_EQ(lagged->hessianFactorizations(JacobianMode::Static), 5);
+}
+
 }  // namespace
 }  // namespace softafford::pd::test

@@ -9,6 +9,11 @@ bool HessianPreconditioner::prepare(const Eigen::SparseMatrix<double, Eigen::Row
     current_ = false;
     return true;
   }
+  if (skip_remaining_ > 0) {
+    --skip_remaining_;
+    current_ = false;
+    return false;  // error_ still names the last failure
+  }
   return refresh(H);
 }
 
@@ -19,6 +24,14 @@ bool HessianPreconditioner::refresh(const Eigen::SparseMatrix<double, Eigen::Row
   stale_ = !ok;
   current_ = ok;
   extra_cost_ = 0.0;
+  if (ok) {
+    backoff_ = 0;
+    error_.clear();
+  } else {
+    constexpr int kLongestSkip = 32;
+    skip_remaining_ = backoff_ = backoff_ == 0 ? 1 : std::min(2 * backoff_, kLongestSkip);
+    error_ = factor_.error();
+  }
   return ok;
 }
 
@@ -45,6 +58,8 @@ void HessianPreconditioner::clear() {
   stale_ = true;
   extra_cost_ = 0.0;
   current_ = false;
+  skip_remaining_ = backoff_ = 0;
+  error_.clear();
 }
 
 }  // namespace softafford::pd

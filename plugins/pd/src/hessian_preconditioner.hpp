@@ -23,6 +23,9 @@ class HessianPreconditioner {
   /// Ensures a factor for the next solve with Hessian H (d n_f square, symmetric): keeps the
   /// current one unless it is missing or marked stale, else factorises H. Returns false (see
   /// error()) if H is not positive definite; the caller then uses the PD-matrix preconditioner.
+  /// After a failed factorisation the next 1, 2, 4, ... 32 calls (doubling with each further
+  /// failure, reset by a success) return false without trying: an H that stays indefinite
+  /// (e.g. under strong compression) would otherwise cost a factorisation on every call.
   bool prepare(const Eigen::SparseMatrix<double, Eigen::RowMajor>& H);
   /// Factorises H now (the old factor preconditioned too poorly).
   bool refresh(const Eigen::SparseMatrix<double, Eigen::RowMajor>& H);
@@ -43,13 +46,16 @@ class HessianPreconditioner {
   void clear();
 
   const CholmodFactor& factor() const { return factor_; }
-  const std::string& error() const { return factor_.error(); }
+  const std::string& error() const { return error_; }
 
  private:
   CholmodFactor factor_;
   bool analysed_ = false, stale_ = true, current_ = false;
   int factorizations_ = 0;
   double extra_cost_ = 0.0;  ///< flops of iterations beyond the first since the factorisation
+  int skip_remaining_ = 0;   ///< calls to prepare() left that fail without trying
+  int backoff_ = 0;          ///< the skip after the next failure (0: none has failed)
+  std::string error_;
   double iterationCost(int columns, Eigen::Index hessian_nonzeros) const;
 };
 
