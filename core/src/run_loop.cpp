@@ -150,6 +150,8 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
   const auto loop_start = Clock::now();
   int step = 0;
   try {
+    // Frame 0: the world before any action (the targets are not known yet).
+    if (frames_every > 0 && p.world) p.world->writeFrame(frames_dir, 0, 0.0, Vector());
     for (step = 0;; ++step) {
       if (!clock->waitForStep(step, p.dt)) ++result.deadline_overruns;
       const double t = options.realtime ? clock->now() : step * p.dt;

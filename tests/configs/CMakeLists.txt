@@ -36,3 +36,8 @@ add_test(NAME configs.run.liver_retraction
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/full_run.sh" $<TARGET_FILE:softafford>
                  "${PROJECT_SOURCE_DIR}/configs/liver/liver_retraction_jt.yaml" 8.7e-4)
 set_tests_properties(configs.run.liver_retraction PROPERTIES TIMEOUT 600)
+
+# VTK frames of a simulated run: frame 0 (before any action) and one per step.
+add_test(NAME configs.frames.pretension
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/frames_run.sh" $<TARGET_FILE:softafford>
+                 "${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml")
