@@ -19,6 +19,7 @@ model:
   youngs_modulus: 3000.0            # Pa, the SOFA liver scene's value
   poisson_ratio: 0.3
   density: 1000.0
+  jacobian: {preconditioner: hessian}  # kept Hessian factor: 16 vs 35 ms per control step
 
 world:                              # the "real" liver: same mesh, stiffer material
   plugin: sim_tissue

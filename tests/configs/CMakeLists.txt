@@ -41,3 +41,11 @@ set_tests_properties(configs.run.liver_retraction PROPERTIES TIMEOUT 600)
 add_test(NAME configs.frames.pretension
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/frames_run.sh" $<TARGET_FILE:softafford>
                  "${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml")
+
+# pd: a preconditioner for the local/global step (which has no linear solve to precondition)
+# is an error at its location.
+add_test(NAME configs.error.pd_step_preconditioner_needs_newton
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/expect_config_error.sh" $<TARGET_FILE:softafford>
+                 "${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml"
+                 "--set #1:1:27: error: model.step.preconditioner (pd): preconditioner applies to solver: newton only"
+                 --set model.step.preconditioner=hessian)

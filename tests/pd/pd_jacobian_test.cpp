@@ -208,6 +208,9 @@ TEST_P(PdJacobian, AnOldHessianFactorIsRenewedWhenItStopsHelping) {
   const Case c = make();
   auto lagged = build(c), reference = build(c);
   lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
+  // Newton's steps would renew the shared factor; here only the Jacobian's policy is tested.
+  for (PdModel* m : {lagged.get(), reference.get()})
+    m->mutableSettings().step.preconditioner = SensitivityPreconditioner::PdMatrix;
   Matrix J, J_reference;
   ASSERT_TRUE(lagged->jacobian(JacobianMode::Step, J).converged);  // factor at rest
   ASSERT_EQ(lagged->hessianFactorizations(JacobianMode::Step), 1);
@@ -296,6 +299,8 @@ TEST(PdJacobianStructure, HessianFactorIsReusedAlongATrajectory) {
   const NodeList top = nodesAt(mesh, 2, 0.07);
   PdSettings s = tightSettings();
   s.jacobian.tolerance = 1e-8;  // the plugin's default
+  // Newton's steps would renew the shared factor; here only the Jacobian's policy is tested.
+  s.step.preconditioner = SensitivityPreconditioner::PdMatrix;
   auto lagged = std::make_unique<PdModel>(mesh, nodesAt(mesh, 2, 0.0), s);
   auto reference = std::make_unique<PdModel>(mesh, nodesAt(mesh, 2, 0.0), s);
   lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;

@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "pd_test_support.hpp"
 
@@ -157,6 +159,51 @@ TEST(PdPhysics, LocalGlobalAndNewtonReachTheSameStep) {
     result[k] = model.positions();
   }
   EXPECT_LT((result[0] - result[1]).cwiseAbs().maxCoeff(), 1e-10);
+}
+
+// Newton's systems preconditioned by the kept Hessian factor (the default) reach the same
+// equilibria as with the PD matrix along a quasi-static push (as a simulated world solves
+// it), with the factor kept across iterations and calls: far fewer factorisations than
+// Newton iterations. The static Jacobian at the end shares that factor.
+TEST(PdPhysics, NewtonWithTheHessianFactorMatchesAndKeepsIt) {
+  const Mesh mesh = makeBox(0.05, 0.05, 0.05, 0.01);
+  const NodeList top = nodesAt(mesh, 2, 0.05);
+  Vector increment(6);
+  increment << 0.4e-3, 0.0, 0.6e-3, -0.3e-3, 0.2e-3, 0.5e-3;  // m per solve
+  const int solves = 10;
+  std::vector<Vector> path[2];
+  Matrix J[2];
+  int newton_iterations = 0;
+  for (int k = 0; k < 2; ++k) {
+    PdSettings s;
+    s.statics = {ForwardSolver::Newton, 100, 1e-12,
+                 k == 0 ? SensitivityPreconditioner::PdMatrix : SensitivityPreconditioner::Hessian};
+    s.jacobian.preconditioner = s.statics.preconditioner;
+    PdModel model(mesh, nodesAt(mesh, 2, 0.0), s);
+    model.setContacts({top.front(), top.back()});
+    for (int n = 0; n < solves; ++n) {
+      const SolveReport r = model.solveStatic(increment);
+      ASSERT_TRUE(r.converged) << r.message;
+      EXPECT_EQ(r.method, "newton");
+      if (k == 1) newton_iterations += r.iterations;
+      path[k].push_back(model.positions());
+    }
+    const SolveReport jr = model.jacobian(JacobianMode::Static, J[k]);
+    ASSERT_TRUE(jr.converged) << jr.message;
+    EXPECT_EQ(jr.method, k == 0 ? "krylov" : "krylov-hessian");
+    if (k == 0) {
+      EXPECT_EQ(model.hessianFactorizations(JacobianMode::Static), 0);
+    } else {
+      const int factorizations = model.hessianFactorizations(JacobianMode::Static);
+      std::printf("%d static solves: %d Newton iterations, %d Hessian factorisations\n", solves,
+                  newton_iterations, factorizations);
+      EXPECT_GE(newton_iterations, 2 * solves);
+      EXPECT_LE(factorizations, newton_iterations / 4);
+    }
+  }
+  for (int n = 0; n < solves; ++n)
+    EXPECT_LT((path[0][n] - path[1][n]).cwiseAbs().maxCoeff(), 1e-10) << "solve " << n;
+  EXPECT_LT((J[0] - J[1]).cwiseAbs().maxCoeff(), 1e-7 * J[0].cwiseAbs().maxCoeff());
 }
 
 TEST(PdPhysics, StrainGradientsMatchFiniteDifferences) {

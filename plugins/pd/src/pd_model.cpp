@@ -222,6 +222,7 @@ SolveReport PdModel::newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::Ma
   SensitivitySettings inner;
   inner.tolerance = 1e-2;
   inner.max_iterations = 400;
+  inner.preconditioner = it.preconditioner;
   for (int k = 1; k <= it.max_iterations && !report.converged; ++k) {
     const Vector grad = system_->gradient(mode, X, Y, P);
     const double gnorm = grad.norm();
@@ -230,14 +231,10 @@ SolveReport PdModel::newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::Ma
     inner.tolerance = std::clamp(gnorm / grad0, 1e-12, 1e-2);
     Eigen::MatrixXd delta = Eigen::MatrixXd::Zero(grad.size(), 1);
     const Eigen::MatrixXd rhs = -grad;
-    std::vector<KrylovStats> stats = blockPcg(
-        [&](const Eigen::MatrixXd& in, Eigen::MatrixXd& out) { system_->multiplyHessian(in, out); },
-        [&](const Eigen::MatrixXd& in, Eigen::MatrixXd& out) {
-          system_->applyPreconditioner(mode, in, out, workspaces_[0].get());
-        },
-        rhs, delta, inner.tolerance, inner.max_iterations);
+    bool negative_curvature = false;
+    solveSensitivity(mode, rhs, delta, inner, /*allow_minres=*/false, &negative_curvature);
     double slope = grad.dot(delta.col(0));
-    if (stats[0].negative_curvature || !delta.allFinite() || !(slope < 0.0)) {
+    if (negative_curvature || !delta.allFinite() || !(slope < 0.0)) {
       // Indefinite Hessian: take the PD (local/global) step, a descent direction.
       system_->applyPreconditioner(mode, rhs, delta, workspaces_[0].get());
       slope = grad.dot(delta.col(0));

@@ -85,14 +85,18 @@ class PdModel : public DeformationModel {
                           const IterationSettings& it);
   SolveReport newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::MatrixXd& X,
                      const IterationSettings& it);
-  /// Solves H X = B (columns in parallel) with the configured sensitivity solver.
+  /// Solves H X = B (columns in parallel) with the sensitivity solver `s`. Where CG meets
+  /// negative curvature, MINRES takes over; without `allow_minres` the column is left as CG
+  /// stopped and *negative_curvature is set instead (Newton then takes a PD step).
   SolveReport solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
-                               const SensitivitySettings& s);
+                               const SensitivitySettings& s, bool allow_minres = true,
+                               bool* negative_curvature = nullptr);
   /// One pass of the configured iteration over the columns of B, preconditioned by
   /// `hessian_factor` if given, else by the PD matrix.
   std::vector<KrylovStats> solveColumns(SystemMode mode, const Eigen::MatrixXd& B,
                                         Eigen::MatrixXd& X, const SensitivitySettings& s,
-                                        const CholmodFactor* hessian_factor, bool* minres_used);
+                                        const CholmodFactor* hessian_factor, bool allow_minres,
+                                        bool* minres_used);
 
   std::string name_;
   Mesh mesh_;
@@ -106,7 +110,8 @@ class PdModel : public DeformationModel {
   std::vector<std::unique_ptr<CholmodFactor::Workspace>> workspaces_;
   Eigen::MatrixXd warm_jacobian_[2];   ///< last free rows of J per mode (initial guesses)
   Eigen::MatrixXd older_jacobian_[2];  ///< the one before (for the extrapolated guess)
-  HessianPreconditioner hessian_preconditioner_[2];  ///< per mode (jacobian.preconditioner)
+  /// Per mode: the Hessian factor of jacobian.preconditioner and of Newton's solves.
+  HessianPreconditioner hessian_preconditioner_[2];
 };
 
 }  // namespace softafford::pd

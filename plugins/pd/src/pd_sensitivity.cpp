@@ -22,7 +22,7 @@ SystemMode systemMode(JacobianMode mode) {
 std::vector<KrylovStats> PdModel::solveColumns(SystemMode mode, const Eigen::MatrixXd& B,
                                                Eigen::MatrixXd& X, const SensitivitySettings& s,
                                                const CholmodFactor* hessian_factor,
-                                               bool* minres_used) {
+                                               bool allow_minres, bool* minres_used) {
   const bool krylov = s.solver == SensitivitySolver::Krylov;
   const Index m = B.cols();
   // Columns in parallel, unless the system is so small that a thread costs more than it gains.
@@ -49,7 +49,7 @@ std::vector<KrylovStats> PdModel::solveColumns(SystemMode mode, const Eigen::Mat
         krylov ? blockPcg(H, precondition, Bc, Xc, s.tolerance, s.max_iterations)
                : blockFixedPoint(H, precondition, Bc, Xc, s.tolerance, s.max_iterations);
     for (Index j = 0; j < Bc.cols(); ++j) {
-      if (krylov && st[j].negative_curvature) {
+      if (krylov && allow_minres && st[j].negative_curvature) {
         // H is indefinite here (e.g. strong compression): MINRES handles it (both
         // preconditioners are positive definite).
         Eigen::VectorXd x = Eigen::VectorXd::Zero(Bc.rows());
@@ -69,7 +69,8 @@ std::vector<KrylovStats> PdModel::solveColumns(SystemMode mode, const Eigen::Mat
 }
 
 SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
-                                      const SensitivitySettings& s) {
+                                      const SensitivitySettings& s, bool allow_minres,
+                                      bool* negative_curvature) {
   SolveReport report;
   const bool krylov = s.solver == SensitivitySolver::Krylov;
   report.method = krylov ? "krylov" : "fixed-point";
@@ -98,8 +99,8 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
   if (lagged && !lagged->isCurrent())
     first.max_iterations =
         std::min(s.max_iterations, lagged->iterationBudget(columns, hessian_nonzeros));
-  std::vector<KrylovStats> stats =
-      solveColumns(mode, B, X, first, lagged ? &lagged->factor() : nullptr, &minres_used);
+  std::vector<KrylovStats> stats = solveColumns(
+      mode, B, X, first, lagged ? &lagged->factor() : nullptr, allow_minres, &minres_used);
   auto allConverged = [&] {
     return std::all_of(stats.begin(), stats.end(),
                        [](const KrylovStats& k) { return k.converged; });
@@ -114,17 +115,20 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
   if (lagged && !allConverged() && !lagged->isCurrent()) {
     // The old factor preconditioned too poorly: refactorise at this state and continue from X.
     if (lagged->refresh(system_->hessian().H)) {
-      stats = solveColumns(mode, B, X, s, &lagged->factor(), &minres_used);
+      stats = solveColumns(mode, B, X, s, &lagged->factor(), allow_minres, &minres_used);
     } else {
       fallback = lagged->error();
       lagged = nullptr;
       report.method = "krylov-pd-fallback";
-      stats = solveColumns(mode, B, X, s, nullptr, &minres_used);
+      stats = solveColumns(mode, B, X, s, nullptr, allow_minres, &minres_used);
     }
     with_this_factor = worstIterations();
     iterations += with_this_factor;
   }
   if (lagged) lagged->recordSolve(with_this_factor, columns, hessian_nonzeros);
+  if (negative_curvature)
+    *negative_curvature = std::any_of(stats.begin(), stats.end(),
+                                      [](const KrylovStats& k) { return k.negative_curvature; });
   if (minres_used) report.method += "+minres";
   report.iterations = iterations;
   report.converged = allConverged();

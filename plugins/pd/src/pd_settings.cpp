@@ -63,9 +63,15 @@ std::shared_ptr<const ParameterSchema> iterationSchema(const char* default_solve
   s->choice("solver", {"local_global", "newton"})
       .defaultValue(default_solver)
       .doc(std::string("forward solver of ") + what +
-           ": PD local/global iterations, or Newton's method (Hessian solved by CG preconditioned "
-           "with the PD matrix; falls back to the local/global step where the Hessian is "
-           "indefinite)");
+           ": PD local/global iterations, or Newton's method (each Newton system solved by CG; "
+           "falls back to the local/global step where the Hessian is indefinite)");
+  s->choice("preconditioner", {"pd_matrix", "hessian"})
+      .defaultValue("hessian")
+      .doc(
+          "newton only: what preconditions CG on each Newton system: the constant PD matrix, or "
+          "a factor of the exact Hessian, kept across iterations and calls while it "
+          "preconditions well (as jacobian.preconditioner: hessian; the PD matrix where the "
+          "Hessian is not positive definite)");
   s->integer("iterations").defaultValue(iterations).min(1).max(100000).doc("maximum iterations");
   s->real("tolerance")
       .unit("m")
@@ -114,6 +120,16 @@ IterationSettings readIterations(const Value& section) {
       section.getString("solver") == "newton" ? ForwardSolver::Newton : ForwardSolver::LocalGlobal;
   s.max_iterations = static_cast<int>(section.getInt("iterations"));
   s.tolerance = section.getReal("tolerance");
+  s.preconditioner = section.getString("preconditioner") == "hessian"
+                         ? SensitivityPreconditioner::Hessian
+                         : SensitivityPreconditioner::PdMatrix;
+  // Written in the file (not a schema default) next to solver: local_global, which has no
+  // linear solve to precondition.
+  if (s.solver == ForwardSolver::LocalGlobal && section.at("preconditioner").location().line > 0)
+    throw section.errorAt("preconditioner",
+                          "preconditioner applies to solver: newton only (local_global solves "
+                          "with the constant PD matrix)",
+                          "pd");
   return s;
 }
 

@@ -40,6 +40,9 @@ struct IterationSettings {
   ForwardSolver solver = ForwardSolver::LocalGlobal;
   int max_iterations = 10;
   double tolerance = 1e-6;  ///< m, on the largest nodal change of one iteration
+  /// Newton only: what preconditions the CG solve of each Newton system (the Hessian factor
+  /// is the one the Jacobian of the same mode uses, kept across calls).
+  SensitivityPreconditioner preconditioner = SensitivityPreconditioner::Hessian;
 };
 
 struct SensitivitySettings {
@@ -54,7 +57,7 @@ struct PdSettings {
   double dt = 0.01;  ///< s
   Vector gravity;    ///< m/s^2, size d (zero if not given)
   IterationSettings step;
-  IterationSettings statics{ForwardSolver::Newton, 100, 1e-10};
+  IterationSettings statics{ForwardSolver::Newton, 100, 1e-10, SensitivityPreconditioner::Hessian};
   SensitivitySettings jacobian;
   int threads = 1;
 };
