@@ -131,6 +131,7 @@ void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads) {
   f.model->setState(f.q0, f.v0);
   f.model->clearWarmStart();
   int cycle = 0;
+  const int factorizations_before = f.model->hessianFactorizations(JacobianMode::Step);
   double krylov = 0.0, pd = 0.0, step_s = 0.0, assembly_s = 0.0, jacobian_s = 0.0;
   for (auto _ : state) {
     if (++cycle % 100 == 0) f.model->setState(f.q0, f.v0);
@@ -153,6 +154,10 @@ void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads) {
   state.counters["step_ms"] = 1e3 * step_s / cycles;
   state.counters["hessian_ms"] = 1e3 * assembly_s / cycles;
   state.counters["jacobian_ms"] = 1e3 * jacobian_s / cycles;
+  // Hessian factorisations per cycle (`hessian` preconditioner; the step's Newton, if any,
+  // shares the factor).
+  state.counters["factorizations"] =
+      (f.model->hessianFactorizations(JacobianMode::Step) - factorizations_before) / cycles;
 }
 
 }  // namespace
