@@ -329,20 +329,31 @@ TEST(PdJacobianStructure, HessianFactorIsReusedAlongATrajectory) {
   EXPECT_LE(worst, 1e-6);
 }
 
+// Two models of the 2D square at a state where the exact Hessian is indefinite (squashed to
+// half height with a wavy shear): `lagged` with the Hessian preconditioner, `reference` with
+// the PD matrix.
+struct IndefiniteState {
+  Case c = square2d();
+  std::unique_ptr<PdModel> lagged = build(c), reference = build(c);
+  IndefiniteState() {
+    Vector q = c.mesh.rest;
+    for (Index i = 0; i < q.size(); i += 2) {
+      q(i + 1) *= 0.5;
+      q(i) += 0.02 * std::sin(40.0 * q(i + 1));
+    }
+    lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
+    lagged->setState(q, Vector::Zero(q.size()));
+    reference->setState(q, Vector::Zero(q.size()));
+  }
+};
+
 // Away from equilibrium (here a state squashed to half height with a wavy shear) the exact
 // Hessian is indefinite: its Cholesky factorisation fails, and the solve falls back to the PD
 // preconditioner (with MINRES), reported in the method, and still meets the tolerance.
 TEST(PdJacobianStructure, IndefiniteHessianFallsBackToThePdPreconditioner) {
-  const Case c = square2d();
-  Vector q = c.mesh.rest;
-  for (Index i = 0; i < q.size(); i += 2) {
-    q(i + 1) *= 0.5;
-    q(i) += 0.02 * std::sin(40.0 * q(i + 1));
-  }
-  auto lagged = build(c), reference = build(c);
-  lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
-  lagged->setState(q, Vector::Zero(q.size()));
-  reference->setState(q, Vector::Zero(q.size()));
+  IndefiniteState state;
+  PdModel* lagged = state.lagged.get();
+  PdModel* reference = state.reference.get();
   Matrix J, J_reference;
   const SolveReport r = lagged->jacobian(JacobianMode::Static, J);
   const SolveReport expected = reference->jacobian(JacobianMode::Static, J_reference);
@@ -356,16 +367,10 @@ TEST(PdJacobianStructure, IndefiniteHessianFallsBackToThePdPreconditioner) {
 // An H that stays indefinite is retried after 1, 2, 4, ... calls, not on every call; once the
 // state is healthy again the Hessian preconditioner comes back.
 TEST(PdJacobianStructure, AnIndefiniteHessianIsNotRefactorisedOnEveryCall) {
-  const Case c = square2d();
-  Vector q = c.mesh.rest;
-  for (Index i = 0; i < q.size(); i += 2) {
-    q(i + 1) *= 0.5;
-    q(i) += 0.02 * std::sin(40.0 * q(i + 1));
-  }
-  auto lagged = build(c), reference = build(c);
-  lagged->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
-  lagged->setState(q, Vector::Zero(q.size()));
-  reference->setState(q, Vector::Zero(q.size()));
+  IndefiniteState state;
+  const Case& c = state.c;
+  PdModel* lagged = state.lagged.get();
+  PdModel* reference = state.reference.get();
   Matrix J, J_reference;
   ASSERT_TRUE(reference->jacobian(JacobianMode::Static, J_reference).converged);
   for (int call = 1; call <= 11; ++call) {
@@ -377,7 +382,7 @@ TEST(PdJacobianStructure, AnIndefiniteHessianIsNotRefactorisedOnEveryCall) {
   }
   // Attempts at calls 1, 3, 6 and 11 (skips of 1, 2 and 4 calls between them).
   EXPECT_EQ(lagged->hessianFactorizations(JacobianMode::Static), 4);
-  lagged->setState(c.mesh.rest, Vector::Zero(q.size()));
+  lagged->setState(c.mesh.rest, Vector::Zero(c.mesh.rest.size()));
   std::string method;
   int calls = 0;
   while (method != "krylov-hessian" && calls < 10) {
