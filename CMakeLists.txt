@@ -35,6 +35,9 @@ if(SOFTAFFORD_WERROR)
 endif()
 if(SOFTAFFORD_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # GCC 12 reports false -Wmaybe-uninitialized warnings inside libstdc++'s <regex> (std::function
+  # copies in _NFA::_M_insert_repeat) in this instrumented -O1 build.
+  add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
