@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "point_text.hpp"
+
 namespace softafford::sim_tissue {
 namespace {
 
@@ -23,14 +25,6 @@ NodeList nodesOfSingleFacets(const std::map<std::array<int, N>, int>& counts) {
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   return nodes;
-}
-
-std::string describePoint(const Vector& p) {
-  std::ostringstream out;
-  out << "(";
-  for (Index k = 0; k < p.size(); ++k) out << (k ? ", " : "") << p[k];
-  out << ")";
-  return out.str();
 }
 
 }  // namespace
@@ -97,7 +91,7 @@ std::vector<NodeList> selectGraspedNodes(const Mesh& mesh, const Vector& tool_re
     }
     if (grasped[t].empty()) {
       std::ostringstream msg;
-      msg << "tool " << t << " at " << describePoint(tool) << " grasps no "
+      msg << "tool " << t << " at " << pointText(tool) << " grasps no "
           << (options.boundary_only ? "boundary " : "") << "node of the world mesh within "
           << options.radius << " m";
       if (skipped_fixed > 0) msg << " (" << skipped_fixed << " fixed nodes in reach)";

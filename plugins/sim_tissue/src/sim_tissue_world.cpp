@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "point_text.hpp"
 #include "softafford/mesh_io.hpp"
 #include "softafford/node_selection.hpp"
 
@@ -11,14 +12,6 @@ namespace softafford::sim_tissue {
 namespace {
 
 constexpr const char* kPlugin = "sim_tissue";
-
-std::string formatPoint(const Vector& p) {
-  std::ostringstream out;
-  out << "(";
-  for (Index k = 0; k < p.size(); ++k) out << (k ? ", " : "") << p[k];
-  out << ")";
-  return out.str();
-}
 
 }  // namespace
 
@@ -158,7 +151,7 @@ void SimTissueWorld::configureMarkers(int dimension, const Vector& rest_position
   for (int m = 0; m < count; ++m) {
     const Vector point = rest_positions.segment(dimension * m, dimension);
     if (!embedPoint(model_->mesh(), point, markers[m], 1e-6))
-      throw configError("model", "marker " + std::to_string(m) + " at " + formatPoint(point) +
+      throw configError("model", "marker " + std::to_string(m) + " at " + pointText(point) +
                                      " lies outside the world mesh");
   }
   model_->setMarkers(std::move(markers));
