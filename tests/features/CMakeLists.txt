@@ -11,6 +11,6 @@ add_executable(softafford_features_test
 target_include_directories(softafford_features_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(softafford_features_test PRIVATE
   softafford_distance_impl softafford_angle_impl softafford_multi_point_impl
-  SoftAfford::sdk GTest::gtest_main)
+  SoftAfford::sdk softafford_test_support GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(softafford_features_test)

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "softafford/config_error.hpp"
+#include "state_holding_model.hpp"
 
 namespace softafford::test {
 namespace {
@@ -79,28 +80,11 @@ TEST(JacobianCheck, ShapeMismatchThrows) {
 /// A two-node model with one contact (node 0) and one free node whose position is a smooth
 /// function of the contact's: q1 = r1 + c + 0.1 sin(10 c) (component-wise), c the contact's
 /// displacement from rest. Step and static solves coincide; velocities are q / dt.
-class TwoNodeModel : public DeformationModel {
+class TwoNodeModel : public test_support::StateHoldingModel {
  public:
-  explicit TwoNodeModel(bool wrong_jacobian = false) : wrong_(wrong_jacobian) {
-    mesh_.dimension = 2;
-    mesh_.rest = Eigen::Vector4d(0.0, 0.0, 0.01, 0.0);
-    mesh_.elements.resize(0, 3);
-    reset();
-  }
-  const Mesh& mesh() const override { return mesh_; }
-  double timeStep() const override { return 0.01; }
-  const NodeList& fixedNodes() const override { return fixed_; }
-  void setContacts(const NodeList& nodes) override { contacts_ = nodes; }
-  const NodeList& contactNodes() const override { return contacts_; }
-  void reset() override {
-    q_ = mesh_.rest;
-    v_ = Vector::Zero(4);
-  }
-  const Vector& positions() const override { return q_; }
-  const Vector& velocities() const override { return v_; }
-  void setState(const Vector& q, const Vector& v) override {
-    q_ = q;
-    v_ = v;
+  explicit TwoNodeModel(bool wrong_jacobian = false)
+      : StateHoldingModel(twoNodes(), {}, 0.01), wrong_(wrong_jacobian) {
+    contacts_ = {0};
   }
   SolveReport step(const Vector& action) override { return solveStatic(action); }
   SolveReport solveStatic(const Vector& action) override {
@@ -129,10 +113,14 @@ class TwoNodeModel : public DeformationModel {
   double totalStrainEnergy() const override { return 0.0; }
 
  private:
+  static Mesh twoNodes() {
+    Mesh mesh;
+    mesh.dimension = 2;
+    mesh.rest = Eigen::Vector4d(0.0, 0.0, 0.01, 0.0);
+    mesh.elements.resize(0, 3);
+    return mesh;
+  }
   bool wrong_;
-  Mesh mesh_;
-  NodeList fixed_, contacts_{0};
-  Vector q_, v_;
 };
 
 TEST(JacobianCheck, ModelStepJacobianAndStateAfterwards) {

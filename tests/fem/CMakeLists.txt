@@ -25,7 +25,7 @@ gtest_discover_tests(fem_model_tests)
 # core::compareStaticResponse (core/src/model_comparison.cpp), exercised with fem models.
 add_executable(fem_model_comparison_tests model_comparison_test.cpp)
 target_link_libraries(fem_model_comparison_tests PRIVATE softafford_fem_impl softafford_core
-                      GTest::gtest_main)
+                      softafford_test_support GTest::gtest_main)
 gtest_discover_tests(fem_model_comparison_tests)
 
 # The generated liver mesh: the committed file must be what the script makes, and usable.

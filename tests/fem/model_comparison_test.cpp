@@ -12,6 +12,7 @@
 #include "fem_model.hpp"
 #include "fem_test_util.hpp"
 #include "model_comparison.hpp"
+#include "state_holding_model.hpp"
 
 namespace softafford::fem {
 namespace {
@@ -20,27 +21,10 @@ using core::compareStaticResponse;
 using core::ModelComparison;
 
 // A model whose static solution is a given displacement field (to check the arithmetic).
-class ScriptedModel : public DeformationModel {
+class ScriptedModel : public test_support::StateHoldingModel {
  public:
   ScriptedModel(Mesh mesh, NodeList fixed, Vector displacement)
-      : mesh_(std::move(mesh)), fixed_(std::move(fixed)), u_(std::move(displacement)) {
-    reset();
-  }
-  const Mesh& mesh() const override { return mesh_; }
-  double timeStep() const override { return 0.01; }
-  const NodeList& fixedNodes() const override { return fixed_; }
-  void setContacts(const NodeList& nodes) override { contacts_ = nodes; }
-  const NodeList& contactNodes() const override { return contacts_; }
-  void reset() override {
-    q_ = mesh_.rest;
-    v_ = Vector::Zero(q_.size());
-  }
-  const Vector& positions() const override { return q_; }
-  const Vector& velocities() const override { return v_; }
-  void setState(const Vector& q, const Vector& v) override {
-    q_ = q;
-    v_ = v;
-  }
+      : StateHoldingModel(std::move(mesh), std::move(fixed), 0.01), u_(std::move(displacement)) {}
   SolveReport step(const Vector& a) override { return solveStatic(a); }
   SolveReport solveStatic(const Vector&) override {
     q_ = mesh_.rest + u_;
@@ -58,9 +42,7 @@ class ScriptedModel : public DeformationModel {
   double totalStrainEnergy() const override { return 0.0; }
 
  private:
-  Mesh mesh_;
-  NodeList fixed_, contacts_;
-  Vector u_, q_, v_;
+  Vector u_;
 };
 
 TEST(ModelComparison, NmseIsNormalisedByTheMeanSquaredReferenceDisplacement) {

@@ -9,6 +9,7 @@ foreach(p ${test_plugins})
   list(APPEND test_plugin_targets softafford_plugin_${p})
   softafford_add_plugin(${p} SOURCES plugins/${p}.cpp OUTPUT_DIRECTORY "${TEST_PLUGIN_DIR}" NO_INSTALL)
 endforeach()
+target_link_libraries(softafford_plugin_test_model PRIVATE softafford_test_support)
 
 # Broken plugins, each alone in its own folder.
 softafford_add_plugin(badabi SOURCES bad_plugins/badabi.cpp OUTPUT_DIRECTORY "${BAD_PLUGIN_DIR}/abi" NO_INSTALL)

@@ -2,6 +2,7 @@
 #include <Eigen/Dense>
 
 #include "softafford/plugin.hpp"
+#include "state_holding_model.hpp"
 #include "toy_tissue.hpp"
 
 namespace softafford::testing_plugins {
@@ -16,18 +17,13 @@ std::shared_ptr<const ParameterSchema> schema() {
   return s;
 }
 
-class ToyModel final : public DeformationModel {
+class ToyModel final : public test_support::StateHoldingModel {
  public:
   ToyModel(const Value& params, const PluginContext& context)
-      : mesh_(toyGrid(params.getReal("size"), static_cast<int>(params.getInt("cells")))),
+      : StateHoldingModel(toyGrid(params.getReal("size"), static_cast<int>(params.getInt("cells"))),
+                          {}, context.dt),
         radius_(params.getReal("radius")),
-        gain_(params.getReal("gain")),
-        dt_(context.dt) {
-    reset();
-  }
-  const Mesh& mesh() const override { return mesh_; }
-  double timeStep() const override { return dt_; }
-  const NodeList& fixedNodes() const override { return fixed_; }
+        gain_(params.getReal("gain")) {}
   void setContacts(const NodeList& nodes) override {
     for (int node : nodes)
       if (node < 0 || node >= mesh_.nodeCount()) throw RuntimeFault("contact node out of range");
@@ -42,14 +38,6 @@ class ToyModel final : public DeformationModel {
         J_(2 * nodes[j] + k, 2 * j + k) = 1.0;
       }
   }
-  const NodeList& contactNodes() const override { return contacts_; }
-  void reset() override {
-    q_ = mesh_.rest;
-    v_ = Vector::Zero(q_.size());
-  }
-  const Vector& positions() const override { return q_; }
-  const Vector& velocities() const override { return v_; }
-  void setState(const Vector& q, const Vector& v) override { q_ = q, v_ = v; }
   SolveReport step(const Vector& action) override { return solveStatic(action); }
   SolveReport solveStatic(const Vector& action) override {
     const Vector dq = J_ * action;
@@ -81,10 +69,7 @@ class ToyModel final : public DeformationModel {
   double totalStrainEnergy() const override { return 0.0; }
 
  private:
-  Mesh mesh_;
-  double radius_, gain_, dt_;
-  NodeList fixed_, contacts_;
-  Vector q_, v_;
+  double radius_, gain_;
   Matrix J_;
 };
 
