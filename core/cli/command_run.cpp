@@ -23,15 +23,19 @@ constexpr const char* kRunHelp =
     "  --realtime           pace the loop by the wall clock and count deadline overruns\n"
     "  --verbose            print informational messages too\n"
     "Writes DIR/config.resolved.yaml, DIR/log.csv, DIR/summary.json, DIR/run.log.\n"
-    "Exit status: 0 task achieved, 1 not achieved, 2 configuration error, 3 runtime fault.\n";
+    "Exit status: 0 task achieved, 1 not achieved, 2 configuration error, 3 runtime fault,\n"
+    "130 (SIGINT) or 143 (SIGTERM) interrupted: the actuators are stopped at once, the run\n"
+    "ends at its solvers' next iteration with stop_reason \"interrupted\" and writes its\n"
+    "outputs; a second signal ends the process without them.\n";
 
 constexpr const char* kValidateHelp =
     "usage: softafford validate CONFIG [--set KEY=VALUE]... [--plugin-path DIR]...\n"
     "Checks everything `run` checks (YAML, every key and value, every plugin, contacts,\n"
     "markers) without running. Exit status 0 if valid, 2 otherwise.\n";
 
-void onSignal(int) {
-  core::requestStop();
+void onSignal(int signal) {
+  core::requestStop(signal);
+  std::signal(signal, SIG_DFL);  // a second one ends the process (async-signal-safe)
 }
 
 const std::string& configArgument(const Arguments& args) {

@@ -20,7 +20,7 @@ constexpr const char* kUsage =
     "  --version           print the version\n"
     "\n"
     "Each command takes --help. Exit status: 0 task achieved, 1 task not achieved,\n"
-    "2 configuration error, 3 runtime fault.\n";
+    "2 configuration error, 3 runtime fault, 130/143 run interrupted by SIGINT/SIGTERM.\n";
 
 }  // namespace
 

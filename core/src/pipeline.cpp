@@ -1,6 +1,9 @@
 #include "pipeline.hpp"
 
+#include <algorithm>
 #include <limits>
+
+#include "config_anchor.hpp"
 
 namespace softafford::core {
 namespace {
@@ -59,6 +62,27 @@ ResolvedPoints resolveWithoutModel(const SensorSource* reference, const Value& r
   out.rest.resize(d * static_cast<int>(points.size()));
   for (std::size_t k = 0; k < points.size(); ++k) out.rest.segment(d * k, d) = points[k];
   return out;
+}
+
+/// A contact may not be a fixed node of the model, nor the node of another contact: checked
+/// here, at the list entry, before the model is told (DeformationModel::setContacts).
+void checkContactNodes(const DeformationModel& model, const Value& contacts,
+                       const NodeList& nodes) {
+  NodeList fixed = model.fixedNodes();
+  std::sort(fixed.begin(), fixed.end());
+  const auto& entries = contacts.asList();
+  for (std::size_t k = 0; k < nodes.size() && k < entries.size(); ++k) {
+    const std::string node = "contact node " + std::to_string(nodes[k]);
+    const std::string resolved =
+        entries[k].isInt() ? node : "this contact resolves to node " + std::to_string(nodes[k]);
+    if (std::binary_search(fixed.begin(), fixed.end(), nodes[k]))
+      throw entries[k].error(resolved + ", a fixed node of the model", "pipeline");
+    for (std::size_t j = 0; j < k; ++j)
+      if (nodes[j] == nodes[k])
+        throw entries[k].error(
+            resolved + ", as contacts[" + std::to_string(j) + "] does: it is listed twice",
+            "pipeline");
+  }
 }
 
 ControlLimits readLimits(const Value& controller) {
@@ -135,14 +159,15 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
     p.dimension = p.model->dimension();
     p.contact_nodes = resolveContactNodes(*p.model, contacts, &contact_points.rest);
     marker_points = resolveOnModel(*p.model, markers);
+    checkContactNodes(*p.model, contacts, p.contact_nodes);
     try {
-      p.model->setContacts(p.contact_nodes);
+      anchoring(contacts, [&] { p.model->setContacts(p.contact_nodes); });
     } catch (const ConfigError&) {
       throw;
     } catch (const std::exception& e) {
       throw contacts.error(e.what(), "pipeline");
     }
-    p.model->setMarkers(marker_points.embedded);
+    anchoring(markers, [&] { p.model->setMarkers(marker_points.embedded); });
   } else {
     int d = 0;
     contact_points = resolveWithoutModel(p.sensor.get(), contacts, d);
@@ -155,7 +180,7 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
   p.marker_rest = marker_points.rest;
   if (p.contactCount() == 0) throw contacts.error("expected at least one contact", "pipeline");
   if (p.markerCount() == 0) throw markers.error("expected at least one marker", "pipeline");
-  p.sensor->configureMarkers(p.dimension, p.marker_rest);
+  anchoring(markers, [&] { p.sensor->configureMarkers(p.dimension, p.marker_rest); });
 
   // Actuators: the world drives every contact; bench arms drive their listed ones.
   if (p.world) {
@@ -193,7 +218,7 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
       for (std::size_t j = 0; j < binding.contacts.size(); ++j)
         rest.segment(p.dimension * j, p.dimension) =
             p.contact_rest.segment(p.dimension * binding.contacts[j], p.dimension);
-      binding.actuator->configureContacts(p.dimension, rest);
+      anchoring(sections[a], [&] { binding.actuator->configureContacts(p.dimension, rest); });
       note("actuators[" + std::to_string(a) + "]", sections[a]);
       p.actuators.push_back(std::move(binding));
     }
@@ -202,14 +227,15 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
         throw root.errorAt("actuators", "contact " + std::to_string(k) + " has no actuator",
                            "pipeline");
   }
-  if (p.world) p.world->configureContacts(p.dimension, p.contact_rest);
+  if (p.world)
+    anchoring(contacts, [&] { p.world->configureContacts(p.dimension, p.contact_rest); });
 
   // Features.
   const auto& feature_sections = root.at("features").asList();
   for (std::size_t f = 0; f < feature_sections.size(); ++f) {
     auto feature =
         registry.create<FeatureDescriptor>(feature_sections[f], PluginKind::FeatureDescriptor);
-    feature->configure(p.dimension, p.markerCount());
+    anchoring(feature_sections[f], [&] { feature->configure(p.dimension, p.markerCount()); });
     p.features.add(feature, feature_sections[f].getString("plugin"));
     note("features[" + std::to_string(f) + "]", feature_sections[f]);
   }

@@ -36,6 +36,29 @@ void checkSources(const Value& root, std::vector<Diagnostic>& out) {
   }
 }
 
+/// A run without a criterion could never be achieved: it must say it is a fixed-duration run.
+void checkStop(const Value& root, std::vector<Diagnostic>& out) {
+  const Value* stop = root.find("stop");
+  if (!stop || !stop->isMap()) return;  // the schema reported it
+  bool criterion = false;
+  for (const char* key : {"loss_below", "feature_error_below", "loss_reduction"})
+    criterion = criterion || stop->has(key);
+  const bool fixed = stop->has("fixed_duration") && stop->at("fixed_duration").isBool() &&
+                     stop->getBool("fixed_duration");
+  std::string message;
+  if (!criterion && !fixed)
+    message =
+        "no stop criterion: the run could never count as achieved; give loss_below, "
+        "feature_error_below or loss_reduction, or `fixed_duration: true` for a run of "
+        "max_steps steps that counts as achieved at the end";
+  else if (criterion && fixed)
+    message = "fixed_duration: true runs all max_steps; it cannot be combined with a criterion";
+  if (message.empty()) return;
+  const ConfigError e = fixed ? stop->errorAt("fixed_duration", message, "pipeline")
+                              : root.errorAt("stop", message, "pipeline");
+  out.insert(out.end(), e.diagnostics().begin(), e.diagnostics().end());
+}
+
 }  // namespace
 
 PipelineConfig loadPipelineConfig(const std::string& file,
@@ -66,6 +89,7 @@ PipelineConfig loadPipelineConfig(const std::string& file,
         registry.validateSection(section, kind, out, config.base_dir, &coreKeysFor);
       });
   checkSources(config.root, problems);
+  checkStop(config.root, problems);
   if (!problems.empty()) throw ConfigError(problems);
   return config;
 }

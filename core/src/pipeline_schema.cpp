@@ -75,13 +75,18 @@ std::shared_ptr<const ParameterSchema> pipelineSchema() {
         .greaterThan(0)
         .lessThan(1)
         .doc("achieved when the loss falls below this fraction of the initial loss");
+    stop->boolean("fixed_duration")
+        .defaultValue(false)
+        .doc(
+            "a fixed-duration run: no criterion, the run takes all max_steps and then counts as "
+            "achieved (exit 0); without it a pipeline needs at least one criterion above");
     stop->integer("hold_steps")
         .defaultValue(1)
         .min(1)
         .doc("the criterion must hold on this many consecutive steps");
     s->section("stop", stop)
         .defaultValue(Value::map())
-        .doc("stop criteria (any achieved one stops)");
+        .doc("stop criteria (any achieved one stops); at least one, or fixed_duration: true");
 
     s->plugin("model", PluginKind::DeformationModel)
         .optional()

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include "config_anchor.hpp"
+
 namespace fs = std::filesystem;
 
 namespace softafford::core {
@@ -177,7 +179,7 @@ std::shared_ptr<void> PluginRegistry::createRaw(const Value& section, PluginKind
   void* instance = library->descriptor().create(&section, &context, &error);
   if (!instance) {
     if (error.is_config_error && error.diagnostics && !error.diagnostics->empty())
-      throw ConfigError(*error.diagnostics);
+      throw anchoredAt(ConfigError(*error.diagnostics), section);
     throw RuntimeFault(library->name() + ": " + error.message);
   }
   auto destroy = library->descriptor().destroy;

@@ -1,6 +1,9 @@
 #include "run_clock.hpp"
 
+#include <algorithm>
 #include <thread>
+
+#include "softafford/interrupt.hpp"
 
 namespace softafford::core {
 namespace {
@@ -28,7 +31,10 @@ class WallClock final : public RunClock {
     const auto deadline = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                        std::chrono::duration<double>(step * dt));
     if (std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_until(deadline);
+    // In slices, so that an interrupt ends the wait within a millisecond.
+    for (auto now = std::chrono::steady_clock::now(); now < deadline && !interruptRequested();
+         now = std::chrono::steady_clock::now())
+      std::this_thread::sleep_until(std::min(deadline, now + std::chrono::milliseconds(1)));
     return true;
   }
 

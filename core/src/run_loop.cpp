@@ -7,15 +7,15 @@
 #include <memory>
 
 #include "async_line_writer.hpp"
+#include "interrupt_watcher.hpp"
 #include "run_clock.hpp"
 #include "run_log_format.hpp"
 #include "safety_filter.hpp"
+#include "softafford/interrupt.hpp"
 #include "stop_criteria.hpp"
 
 namespace softafford::core {
 namespace {
-
-std::atomic<bool> g_stop_requested{false};
 
 enum Stage { kSense, kFeatures, kControl, kSafety, kActuate, kModel, kWorld, kLog, kStageCount };
 const std::vector<std::string> kStageNames = {"sense",   "features", "control", "safety",
@@ -27,8 +27,11 @@ double msSince(Clock::time_point t0) {
 }
 
 /// Stops every actuator; never throws (each stop() is noexcept by contract).
-void stopAll(Pipeline& p) {
+void stopActuators(Pipeline& p) {
   for (auto& binding : p.actuators) binding.actuator->stop();
+}
+void stopAll(Pipeline& p) {
+  stopActuators(p);
   p.sensor->stop();
 }
 
@@ -99,12 +102,12 @@ void scoreAffordance(Pipeline& p, const Vector& s, const Vector& target, RunResu
 
 }  // namespace
 
-void requestStop() {
-  g_stop_requested.store(true);
+void requestStop(int signal) {
+  recordInterruptRequest(signal);
 }
 
 RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
-  g_stop_requested.store(false);
+  clearInterruptRequest();
   RunResult result;
   const int d = p.dimension, l = p.contactCount();
   const Value& root = p.config.root;
@@ -143,9 +146,18 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
     result.stop_reason = "fault: " + why;
     logger.log(LogLevel::Error, "run", why + " (all actuators stopped)");
   };
+  auto interrupted = [&] {
+    stopAll(p);
+    result.interrupted = true;
+    result.interrupt_signal = interruptSignal();
+    result.stop_reason = "interrupted";
+  };
 
   for (auto& binding : p.actuators) binding.actuator->start();
   p.sensor->start();
+  // Stops the actuators within milliseconds of an interrupt, even inside a long step; the
+  // control thread unwinds at its solvers' next check (softafford/interrupt.hpp).
+  std::optional<InterruptWatcher> watcher(std::in_place, [&p] { stopActuators(p); });
   clock->start();
   const auto loop_start = Clock::now();
   int step = 0;
@@ -155,9 +167,8 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
     for (step = 0;; ++step) {
       if (!clock->waitForStep(step, p.dt)) ++result.deadline_overruns;
       const double t = options.realtime ? clock->now() : step * p.dt;
-      if (g_stop_requested.load()) {
-        fault("interrupted");
-        result.stop_reason = "interrupted";
+      if (interruptRequested()) {
+        interrupted();
         break;
       }
       // Sense.
@@ -194,7 +205,8 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
         break;
       }
       if (step >= p.max_steps) {
-        result.stop_reason = "max_steps";
+        result.converged = stop.fixedDuration();
+        result.stop_reason = result.converged ? "fixed_duration" : "max_steps";
         break;
       }
 
@@ -284,6 +296,8 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
       }
       timings.record(kLog, msSince(t0));
     }
+  } catch (const Interrupted&) {
+    interrupted();
   } catch (const RuntimeFault& e) {
     fault(e.what());
   } catch (const ConfigError& e) {
@@ -291,7 +305,16 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
   } catch (const std::exception& e) {
     fault(std::string("unexpected error: ") + e.what());
   }
-  if (!result.fault) stopAll(p);
+  if (!result.fault && !result.interrupted) stopAll(p);
+  if (result.interrupted) {
+    const std::optional<double> latency = watcher->requestToStopMs();
+    logger.log(
+        LogLevel::Warning, "run",
+        "interrupted after " + std::to_string(result.steps) + " steps" +
+            (latency ? "; actuators stopped " + std::to_string(*latency) + " ms after the request"
+                     : std::string("; actuators stopped")));
+  }
+  watcher.reset();  // joined before the loop's state goes
   const double elapsed_s = std::chrono::duration<double>(Clock::now() - loop_start).count();
   result.loop_rate_hz = elapsed_s > 0 ? result.steps / elapsed_s : 0.0;
   result.final_loss = loss;

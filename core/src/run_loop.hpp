@@ -19,9 +19,12 @@ struct RunOptions {
 struct RunResult {
   bool converged = false;
   bool fault = false;
-  std::string stop_reason;  ///< "loss_below", "feature_error_below", "loss_reduction",
-                            ///< "max_steps", "fault: ...", "interrupted"
-  int steps = 0;            ///< control actions applied
+  bool interrupted = false;  ///< stopped by requestStop() (SIGINT/SIGTERM)
+  int interrupt_signal = 0;  ///< the signal that interrupted it, 0 if none
+  std::string stop_reason;   ///< "loss_below", "feature_error_below", "loss_reduction",
+                             ///< "fixed_duration" (achieved), "max_steps" (not achieved),
+                             ///< "fault: ...", "interrupted"
+  int steps = 0;             ///< control actions applied
   double initial_loss = 0.0;
   double final_loss = 0.0;
   Vector final_kappa, target_kappa;
@@ -36,8 +39,12 @@ struct RunResult {
   double loop_rate_hz = 0.0;
   std::vector<std::pair<std::string, TimingStats>> timing_ms;
 
-  /// 0 task achieved, 1 not achieved, 3 runtime fault.
-  int exitStatus() const { return fault ? 3 : (converged ? 0 : 1); }
+  /// 0 task achieved, 1 not achieved, 3 runtime fault, 128 + signal when interrupted (130
+  /// for SIGINT, 143 for SIGTERM; 130 for a request without a signal).
+  int exitStatus() const {
+    if (interrupted) return 128 + (interrupt_signal > 0 ? interrupt_signal : 2);
+    return fault ? 3 : (converged ? 0 : 1);
+  }
 };
 
 /// Runs the pipeline to a stop criterion, max_steps or a fault, writing log.csv (rows are
@@ -45,7 +52,10 @@ struct RunResult {
 /// is stopped before anything else happens. Does not write summary.json (see run_outputs).
 RunResult runPipeline(Pipeline& pipeline, const RunOptions& options, Logger& logger);
 
-/// Asks a running loop to stop (e.g. from a SIGINT handler); async-signal-safe.
-void requestStop();
+/// Asks a running loop to stop now (from the SIGINT/SIGTERM handler; `signal` 0 when not
+/// from a signal); async-signal-safe. A watcher thread stops every actuator within
+/// milliseconds, the control thread unwinds at its solvers' next interrupt check, and the
+/// run ends with stop_reason "interrupted" (log.csv and summary.json written as usual).
+void requestStop(int signal = 0);
 
 }  // namespace softafford::core

@@ -17,6 +17,7 @@ StopCriteria::StopCriteria(const Value& stop, int feature_size) {
     feature_error_below_ = bounds;
   }
   hold_steps_ = static_cast<int>(stop.getInt("hold_steps"));
+  fixed_duration_ = stop.has("fixed_duration") && stop.getBool("fixed_duration");
 }
 
 std::optional<std::string> StopCriteria::check(const Vector& kappa, const Vector& target,

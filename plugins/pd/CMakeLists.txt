@@ -11,7 +11,8 @@ add_library(softafford_pd_impl STATIC
   src/pd_settings.cpp
   src/pd_strain.cpp
   src/pd_system.cpp
-  src/rotation_kernels.cpp)
+  src/rotation_kernels.cpp
+  src/step_matrix_diagnosis.cpp)
 target_link_libraries(softafford_pd_impl PUBLIC SoftAfford::sdk SuiteSparse::CHOLMOD
                       OpenMP::OpenMP_CXX)
 target_include_directories(softafford_pd_impl PUBLIC src)

@@ -1,10 +1,52 @@
 // The `mesh:` section of model plugins: schema and construction.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <memory>
+#include <string>
 
 #include "softafford/log.hpp"
 #include "softafford/mesh_io.hpp"
 
 namespace softafford {
+namespace {
+
+constexpr std::int64_t kDefaultMaxNodes = 1000000;
+constexpr std::int64_t kDefaultMaxElements = 2000000;
+
+std::int64_t limitOf(const Value& section, const char* key, std::int64_t fallback) {
+  return section.has(key) ? section.getInt(key) : fallback;
+}
+
+std::string countText(double count) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, count < 1e15 ? "%.0f" : "%.3g", count);
+  return buffer;
+}
+
+/// Throws ConfigError at `anchor` of `section` when `nodes` or `elements` exceed the section's
+/// max_nodes / max_elements; `what` says where the counts come from.
+void checkMeshSize(const Value& section, const char* anchor, double nodes, double elements,
+                   int dimension, int nodes_per_element, const std::string& what) {
+  const std::int64_t max_nodes = limitOf(section, "max_nodes", kDefaultMaxNodes);
+  const std::int64_t max_elements = limitOf(section, "max_elements", kDefaultMaxElements);
+  const bool too_many_nodes = !(nodes <= static_cast<double>(max_nodes));
+  if (!too_many_nodes && elements <= static_cast<double>(max_elements)) return;
+  const double megabytes =
+      (nodes * dimension * sizeof(double) + elements * nodes_per_element * sizeof(int)) / 1e6;
+  const char* key = too_many_nodes ? "max_nodes" : "max_elements";
+  const std::string prefix = section.path().empty() ? "" : section.path() + ".";
+  throw section.errorAt(
+      anchor, what + " gives " + countText(nodes) + " nodes and " + countText(elements) +
+                  (nodes_per_element == 4 ? " tetrahedra" : " triangles") + " (about " +
+                  countText(megabytes) + " MB for the mesh alone, and a model on it needs many " +
+                  "times that), over the limit " + key + " = " +
+                  std::to_string(too_many_nodes ? max_nodes : max_elements) + "; raise " + prefix +
+                  key + " to allow it");
+}
+
+}  // namespace
 
 std::shared_ptr<const ParameterSchema> meshSchema() {
   static const std::shared_ptr<const ParameterSchema> schema = [] {
@@ -32,6 +74,18 @@ std::shared_ptr<const ParameterSchema> meshSchema() {
     s->boolean("reorient")
         .optional()
         .doc("swap two nodes of inverted elements instead of rejecting the file (default false)");
+    s->integer("max_nodes")
+        .defaultValue(kDefaultMaxNodes)
+        .min(1)
+        .doc(
+            "bound on the mesh's nodes, checked before a mesh is generated (from size and "
+            "spacing) and after a file is read: a larger mesh is a configuration error, since "
+            "a model on it needs time and memory far beyond the mesh's own; raise it to allow "
+            "more");
+    s->integer("max_elements")
+        .defaultValue(kDefaultMaxElements)
+        .min(1)
+        .doc("bound on the mesh's elements (triangles or tetrahedra), checked like max_nodes");
     return std::shared_ptr<const ParameterSchema>(std::move(s));
   }();
   return schema;
@@ -56,6 +110,18 @@ Mesh generate(const Value& section) {
   if (size.size() != expected)
     throw section.errorAt("size", "generate: " + kind + " needs " + std::to_string(expected) +
                                       " edge lengths, got " + std::to_string(size.size()));
+  // The size of the mesh, known before it is built (the generators' own rounding).
+  double nodes = 1.0, cells = 1.0;
+  for (Index k = 0; k < size.size(); ++k) {
+    const double along =
+        std::isfinite(size[k] / h) ? std::max(1.0, std::round(size[k] / h)) : 1e300;
+    nodes *= along + 1.0;
+    cells *= along;
+  }
+  std::string what = "spacing " + Value::formatReal(h) + " on size [";
+  for (Index k = 0; k < size.size(); ++k) what += (k ? ", " : "") + Value::formatReal(size[k]);
+  checkMeshSize(section, "spacing", nodes, cells * (kind == "box" ? 6.0 : 2.0),
+                kind == "rectangle" ? 2 : 3, kind == "box" ? 4 : 3, what + "]");
   try {
     if (kind == "rectangle") return makeRectangle(size[0], size[1], h);
     if (kind == "rectangle_surface") return makeRectangleSurface(size[0], size[1], h);
@@ -83,6 +149,8 @@ Mesh load(const Value& section) {
     throw section.errorAt("file", e.what());
   }
   stderrLogger().info("mesh", notes);
+  checkMeshSize(section, "file", mesh.nodeCount(), static_cast<double>(mesh.elements.rows()),
+                mesh.dimension, static_cast<int>(mesh.elements.cols()), "the file");
   return mesh;
 }
 

@@ -7,6 +7,7 @@
 
 #include "fem_model.hpp"
 #include "softafford/config_error.hpp"
+#include "softafford/interrupt.hpp"
 
 namespace softafford::fem {
 
@@ -57,6 +58,7 @@ SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double for
   double best = std::numeric_limits<double>::infinity();
   int without_progress = 0;
   for (int iteration = 0;; ++iteration) {
+    throwIfInterrupted("fem: Newton iteration");
     assemble(q, inertia_target, true, assembly);
     if (!assembly.elastic.admissible)
       return failure("fem: Newton reached an inadmissible state", iteration,

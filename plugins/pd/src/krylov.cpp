@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "softafford/interrupt.hpp"
+
 namespace softafford::pd {
 
 namespace {
@@ -50,6 +52,7 @@ std::vector<KrylovStats> blockPcg(const BlockOperator& H, const BlockOperator& p
     rz(active[k]) = R.col(active[k]).dot(Z.col(k));
   }
   for (int it = 1; it <= max_iterations && !active.empty(); ++it) {
+    if (interruptRequested()) break;  // may run in a parallel region: the caller throws
     Eigen::MatrixXd HP;
     H(columns(P, active), HP);
     std::vector<int> still;
@@ -123,6 +126,7 @@ KrylovStats minres(const BlockOperator& H, const BlockOperator& precondition,
   Eigen::VectorXd w = Eigen::VectorXd::Zero(n), w2 = w, r2 = r1, v;
   const double eps = std::numeric_limits<double>::epsilon();
   for (int it = 1; it <= max_iterations; ++it) {
+    if (interruptRequested()) break;  // may run in a parallel region: the caller throws
     stats.iterations = it;
     v = y / beta;
     y = applyH(v);
@@ -172,6 +176,7 @@ std::vector<KrylovStats> blockFixedPoint(const BlockOperator& H, const BlockOper
   for (Index j = 0; j < m; ++j) active.push_back(static_cast<int>(j));
   Eigen::MatrixXd HX, D;
   for (int it = 0; it <= max_iterations && !active.empty(); ++it) {
+    if (interruptRequested()) break;  // may run in a parallel region: the caller throws
     Eigen::MatrixXd Xa = columns(X, active);
     H(Xa, HX);
     Eigen::MatrixXd R = columns(B, active) - HX;

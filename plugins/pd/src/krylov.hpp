@@ -3,7 +3,9 @@
 //  - preconditioned conjugate gradients, several right-hand sides in lock step;
 //  - preconditioned MINRES (H symmetric indefinite, e.g. under strong compression);
 //  - the paper's fixed-point scheme (eq. 17): A x_{k+1} = b + (A - H) x_k.
-// All stop on the relative residual ||b - H x|| <= tolerance * ||b|| (Euclidean norm).
+// All stop on the relative residual ||b - H x|| <= tolerance * ||b|| (Euclidean norm), and
+// early (unconverged) when an interrupt is requested (softafford/interrupt.hpp): they may run
+// inside a parallel region, so they do not throw; their callers throw Interrupted.
 #pragma once
 
 #include <Eigen/Core>

@@ -8,8 +8,10 @@
 #include "krylov.hpp"
 #include "message_format.hpp"
 #include "softafford/config_error.hpp"
+#include "softafford/interrupt.hpp"
 #include "softafford/mesh_io.hpp"
 #include "softafford/node_selection.hpp"
+#include "step_matrix_diagnosis.hpp"
 
 namespace softafford::pd {
 
@@ -34,6 +36,8 @@ PdModel::PdModel(const Value& params, const PluginContext& context)
     initialise();
   } catch (const MeshError& e) {
     throw params.errorAt("mesh", e.what(), name_);
+  } catch (const StepMatrixError& e) {
+    throw stepMatrixConfigError(params, mesh_, settings_, e, name_);
   }
 }
 
@@ -185,6 +189,7 @@ SolveReport PdModel::localGlobal(SystemMode mode, const Eigen::MatrixXd* Y, Eige
   trace_.push_back(system_->objective(mode, X, Y, &P));
   report.converged = false;
   for (int k = 1; k <= it.max_iterations; ++k) {
+    throwIfInterrupted("pd: local/global iteration");
     const Eigen::MatrixXd rhs = system_->globalRhs(mode, X, Y, P);
     const Eigen::MatrixXd previous = X;
     system_->globalSolve(mode, rhs, X);
@@ -224,6 +229,7 @@ SolveReport PdModel::newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::Ma
   inner.max_iterations = 400;
   inner.preconditioner = it.preconditioner;
   for (int k = 1; k <= it.max_iterations && !report.converged; ++k) {
+    throwIfInterrupted("pd: Newton iteration");
     const Vector grad = system_->gradient(mode, X, Y, P);
     const double gnorm = grad.norm();
     if (grad0 < 0.0) grad0 = std::max(gnorm, 1e-300);

@@ -10,6 +10,7 @@
 #include "message_format.hpp"
 #include "pd_model.hpp"
 #include "softafford/config_error.hpp"
+#include "softafford/interrupt.hpp"
 
 namespace softafford::pd {
 
@@ -64,6 +65,7 @@ std::vector<KrylovStats> PdModel::solveColumns(SystemMode mode, const Eigen::Mat
       stats[begin + j] = st[j];
     }
   }
+  throwIfInterrupted("pd: Krylov solve");  // the iterations stopped early (krylov.hpp)
   if (used_minres && minres_used) *minres_used = true;
   return stats;
 }

@@ -121,8 +121,12 @@ void PdSystem::setBoundary(const std::vector<int>& fixed, const std::vector<int>
     R.setFromTriplets(t.begin(), t.end());
     return R;
   };
-  if (!step_factor_.factorize(reduced(step_full_)))
-    throw RuntimeFault("pd: the PD step matrix cannot be factorised: " + step_factor_.error());
+  if (!step_factor_.factorize(reduced(step_full_))) {
+    const double min_inertia = n_ > 0 ? mass_.minCoeff() / (dt_ * dt_) : 0.0;
+    const double max_stiffness = n_ > 0 ? Vector(laplacian_.diagonal()).maxCoeff() : 0.0;
+    throw StepMatrixError("pd: the PD step matrix cannot be factorised: " + step_factor_.error(),
+                          min_inertia, max_stiffness);
+  }
   static_error_.clear();
   // Without inertia every connected part of the mesh needs a prescribed node; CHOLMOD may not
   // detect the (numerically) singular Laplacian otherwise.

@@ -15,11 +15,22 @@
 
 #include "cholmod_factor.hpp"
 #include "constraint_group.hpp"
+#include "softafford/config_error.hpp"
 #include "softafford/types.hpp"
 
 namespace softafford::pd {
 
 enum class SystemMode { Step, Static };
+
+/// The step matrix M/dt^2 + L of a boundary set is not numerically positive definite; carries
+/// the scales that explain why (see step_matrix_diagnosis.hpp).
+class StepMatrixError : public RuntimeFault {
+ public:
+  StepMatrixError(const std::string& what, double min_inertia, double max_stiffness)
+      : RuntimeFault(what), min_inertia(min_inertia), max_stiffness(max_stiffness) {}
+  double min_inertia;    ///< min_i m_i / dt^2 over the nodes, kg/s^2
+  double max_stiffness;  ///< max_i L_ii, the PD Laplacian's largest diagonal entry, N/m
+};
 
 /// Exact Hessian of the objective restricted to free dofs, and the right-hand sides of the
 /// sensitivity systems: H_ff (d n_f square, row-major CSR) and B = -H_fc E (d n_f x d l), so
@@ -48,7 +59,7 @@ class PdSystem {
   int freeIndex(int node) const { return free_index_[node]; }
 
   /// Declares the prescribed nodes and refactorises (both modes' factors). Throws
-  /// RuntimeFault if the step matrix cannot be factorised.
+  /// StepMatrixError if the step matrix cannot be factorised.
   void setBoundary(const std::vector<int>& fixed, const std::vector<int>& contacts);
   /// The factor of the constant matrix A_ff for `mode`; throws RuntimeFault if singular
   /// (a static problem needs fixed or contact nodes in every connected part).

@@ -24,6 +24,13 @@ std::shared_ptr<const ParameterSchema> simTissueSchema() {
       .doc(
           "model steps per control period; dynamic: must equal dt / (the model's time "
           "step), which it defaults to; quasi_static: default 1");
+  schema->integer("max_substeps")
+      .defaultValue(10000)
+      .min(1)
+      .doc(
+          "bound on the model steps per control period (dt / the model's time step, or "
+          "substeps): a larger number is a configuration error, since each control period "
+          "would take that many solves; raise it to allow more");
   schema->real("damping").unit("1/s").defaultValue(0.0).min(0.0).doc(
       "mass-proportional (Rayleigh alpha) damping of the world's dynamic steps: after each "
       "step the velocities are divided by 1 + damping * h (SOFA plant: 0.1)");

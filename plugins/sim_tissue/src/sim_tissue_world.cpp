@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "point_text.hpp"
+#include "softafford/interrupt.hpp"
 #include "softafford/mesh_io.hpp"
 #include "softafford/node_selection.hpp"
 
@@ -30,6 +31,7 @@ SimTissueOptions simTissueOptions(const Value& params, const PluginContext& cont
   SimTissueOptions options;
   options.quasi_static = params.getString("dynamics") == "quasi_static";
   if (params.has("substeps")) options.substeps = static_cast<int>(params.getInt("substeps"));
+  options.max_substeps = static_cast<int>(params.getInt("max_substeps"));
   options.control_dt = context.dt;
   options.damping = params.getReal("damping");
   options.grasp.radius = params.getReal("grasp_radius");
@@ -72,14 +74,35 @@ ConfigError SimTissueWorld::configError(const std::string& key, const std::strin
   return params_.error(key + ": " + message, name_);
 }
 
+ConfigError SimTissueWorld::modelTimeStepError(const std::string& message) const {
+  if (const Value* model = params_.isMap() ? params_.find("model") : nullptr;
+      model && model->isMap() && model->has("dt"))
+    return model->errorAt("dt", message, name_);
+  return configError("model", message);
+}
+
 void SimTissueWorld::initialise() {
   const double dt = options_.control_dt;
   if (!(dt > 0.0)) throw configError("dt", "the control period must be positive");
   if (options_.quasi_static) {
     substeps_ = options_.substeps.value_or(1);
+    if (substeps_ > options_.max_substeps)
+      throw configError("substeps", "substeps " + std::to_string(substeps_) +
+                                        " is over the limit of " +
+                                        std::to_string(options_.max_substeps) +
+                                        " solves per control period (raise max_substeps "
+                                        "of the world to allow it)");
   } else {
     const double h = model_->timeStep();
     const double ratio = dt / h;
+    if (h > 0.0 && !(ratio <= options_.max_substeps + 0.5)) {
+      std::ostringstream msg;
+      msg << "the control period dt = " << dt << " s over the world model's time step " << h
+          << " s gives " << ratio << " substeps per control period, over the limit of "
+          << options_.max_substeps << " (raise max_substeps of the world to allow it, or use "
+          << "a larger model time step or a smaller control period)";
+      throw modelTimeStepError(msg.str());
+    }
     const long rounded = std::lround(ratio);
     if (!(h > 0.0) || rounded < 1 ||
         std::abs(ratio - static_cast<double>(rounded)) > 1e-6 * ratio) {
@@ -168,17 +191,19 @@ std::optional<Vector> SimTissueWorld::referenceNodePosition(int index) const {
 }
 
 void SimTissueWorld::start() {
-  stopped_ = false;
+  stopped_.store(false);
   status_ = {};
 }
 
 void SimTissueWorld::stop() noexcept {
-  stopped_ = true;
-  if (pending_.size() > 0) pending_.setZero();
+  stopped_.store(true);  // advanceTo() holds the tools from its next substep on
 }
 
 ActuatorStatus SimTissueWorld::command(const Vector& displacement) {
-  if (stopped_) return {false, "sim_tissue: command after a protective stop"};
+  if (stopped_.load()) {
+    if (pending_.size() > 0) pending_.setZero();
+    return {false, "sim_tissue: command after a protective stop"};
+  }
   if (displacement.size() != tool_rest_.size()) {
     status_ = {false, "sim_tissue: command of " + std::to_string(displacement.size()) +
                           " coordinates for " + std::to_string(tool_rest_.size()) +
@@ -204,6 +229,9 @@ void SimTissueWorld::advanceTo(double t) {
 
   const double start_time = sim_time_;
   for (int s = 0; s < steps; ++s) {
+    throwIfInterrupted("sim_tissue: world substep");
+    const bool holding = stopped_.load();
+    if (holding) action.setZero();  // protective stop: the tools hold where they are
     const SolveReport report =
         options_.quasi_static ? model_->solveStatic(action) : model_->step(action);
     ++steps_taken_;
@@ -212,7 +240,7 @@ void SimTissueWorld::advanceTo(double t) {
       model_->setState(model_->positions(), damped);
     }
     sim_time_ = start_time + (s + 1) * substep_dt_;
-    if (tool_offset_.size() > 0) tool_offset_ += per_step;
+    if (tool_offset_.size() > 0 && !holding) tool_offset_ += per_step;
     if (!model_->positions().allFinite())
       throw RuntimeFault(
           "sim_tissue: the world model diverged at t = " + std::to_string(sim_time_) + " s (" +

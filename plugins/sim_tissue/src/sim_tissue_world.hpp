@@ -7,6 +7,7 @@
 // dropouts, latency, frame rate; all randomness from the pipeline seed).
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,6 +33,7 @@ std::shared_ptr<DeformationModel> createDeformationModel(PluginFactory* factory,
 struct SimTissueOptions {
   bool quasi_static = false;
   std::optional<int> substeps;  ///< per control period (see the schema)
+  int max_substeps = 10000;     ///< bound on the substeps per control period
   double damping = 0.0;         ///< 1/s, mass-proportional, dynamic steps only
   double control_dt = 0.01;     ///< s
   GraspOptions grasp;           ///< radius, boundary_only (fixed nodes come from the model)
@@ -91,6 +93,8 @@ class SimTissueWorld : public SimulatedWorld {
  private:
   void initialise();
   ConfigError configError(const std::string& key, const std::string& message) const;
+  /// Anchored at the world model's `dt` if given, else at `model`.
+  ConfigError modelTimeStepError(const std::string& message) const;
 
   std::shared_ptr<DeformationModel> model_;
   SimTissueOptions options_;
@@ -109,8 +113,8 @@ class SimTissueWorld : public SimulatedWorld {
   std::vector<int> world_contact_tool_;  ///< tool index of each world contact node
   Vector tool_rest_;
   Vector tool_offset_;
-  Vector pending_;  ///< commanded, not yet applied displacement per tool (d*k)
-  bool stopped_ = false;
+  Vector pending_;                    ///< commanded, not yet applied displacement per tool (d*k)
+  std::atomic<bool> stopped_{false};  ///< set by stop(), possibly from the watcher thread
   ActuatorStatus status_;
 
   std::optional<MarkerStream> stream_;

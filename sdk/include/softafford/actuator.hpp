@@ -28,7 +28,11 @@ class Actuator {
   /// Current tool positions (d*k, m).
   virtual Vector toolPositions() const = 0;
   virtual ActuatorStatus status() const { return {}; }
-  /// Stops all motion now (protective stop). Must be safe to call at any time, repeatedly.
+  /// Stops all motion now (protective stop). Must be safe to call at any time, repeatedly,
+  /// and from another thread while any other method runs: on an interrupt the core's
+  /// watcher thread calls it within milliseconds of the signal while the control thread may
+  /// still be inside command() or a simulated world's advanceTo(). It must not block for
+  /// long (issue the stop and return), and later commands must not move the tools again.
   virtual void stop() noexcept = 0;
 };
 

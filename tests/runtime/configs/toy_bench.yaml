@@ -1,6 +1,7 @@
 # Runtime test: bench-style pipeline with a separate sensor and two actuators.
 name: toy_bench
 max_steps: 5
+stop: {loss_below: 1.0e-12}  # not reached in 5 steps: these tests end at max_steps
 sensor:
   plugin: test_sensor
   drop_every: 2

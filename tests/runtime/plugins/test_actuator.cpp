@@ -1,6 +1,7 @@
 // Test-only Actuator: integrates commands; writes each command and the stop to a file
 // (`record`) so tests can check that a fault stopped it.
 #include <fstream>
+#include <mutex>
 
 #include "softafford/plugin.hpp"
 
@@ -34,9 +35,11 @@ class RecordingActuator final : public Actuator {
  private:
   void append(const std::string& line) {
     if (record_.empty()) return;
+    std::lock_guard<std::mutex> lock(mutex_);  // stop() may come from the watcher thread
     std::ofstream(record_, std::ios::app) << line << "\n";
   }
   std::string record_;
+  std::mutex mutex_;
   Vector tools_;
 };
 

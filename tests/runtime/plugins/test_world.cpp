@@ -1,6 +1,15 @@
 // Test-only SimulatedWorld: markers move with the toy linear tissue (with its own gain, a
 // model-plant mismatch), plus fault injection: frames stop after `stale_after` steps, the
-// actuator reports a fault after `fault_after` commands.
+// actuator reports a fault after `fault_after` commands, and a blocking world step
+// (`block_at_step`) that returns only once the core has stopped the actuator and requested
+// the interrupt, recording both with CLOCK_MONOTONIC timestamps (`record`).
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "softafford/interrupt.hpp"
 #include "softafford/plugin.hpp"
 #include "toy_tissue.hpp"
 
@@ -15,6 +24,13 @@ std::shared_ptr<const ParameterSchema> schema() {
   s->real("gain").defaultValue(1.0).greaterThan(0).doc("plant's influence scale");
   s->integer("stale_after").defaultValue(-1).doc("no new frames after this step (-1: never)");
   s->integer("fault_after").defaultValue(-1).doc("actuator fault after N commands (-1: never)");
+  s->integer("block_at_step")
+      .defaultValue(-1)
+      .doc(
+          "this world step (0-based) blocks until stop() was called and an interrupt was "
+          "requested, then throws Interrupted; after 20 s it gives up (-1: never block)");
+  s->string("record").defaultValue("").doc(
+      "file to append `EVENT MONOTONIC_NS` lines to: blocked, stop, abort, timeout");
   return s;
 }
 
@@ -25,7 +41,9 @@ class ToyWorld final : public SimulatedWorld {
         radius_(params.getReal("radius")),
         gain_(params.getReal("gain")),
         stale_after_(static_cast<int>(params.getInt("stale_after"))),
-        fault_after_(static_cast<int>(params.getInt("fault_after"))) {}
+        fault_after_(static_cast<int>(params.getInt("fault_after"))),
+        block_at_step_(static_cast<int>(params.getInt("block_at_step"))),
+        record_(params.getString("record")) {}
 
   void configureMarkers(int dimension, const Vector& rest) override {
     if (dimension != 2) throw RuntimeFault("test_world is 2D");
@@ -69,8 +87,26 @@ class ToyWorld final : public SimulatedWorld {
   }
   Vector toolPositions() const override { return tools_; }
   ActuatorStatus status() const override { return {!faulted_, faulted_ ? "faulted" : ""}; }
-  void stop() noexcept override { stopped_ = true; }
-  void advanceTo(double) override {}
+  void stop() noexcept override {
+    stopped_.store(true);
+    try {
+      append("stop");
+    } catch (...) {
+    }
+  }
+  void advanceTo(double) override {
+    if (advances_++ != block_at_step_) return;
+    append("blocked");
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (std::chrono::steady_clock::now() < give_up) {
+      if (stopped_.load() && interruptRequested()) {
+        append("abort");
+        throw Interrupted("test_world: blocked step");
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
+    append("timeout");
+  }
   std::optional<WorldStrain> strain(StrainMeasure) const override {
     const double stretch = (tools_ - contact_rest_).norm();
     return WorldStrain{1.0 + stretch, 0.5 * stretch * stretch};
@@ -80,10 +116,23 @@ class ToyWorld final : public SimulatedWorld {
   Mesh grid_;
   double radius_, gain_;
   int stale_after_, fault_after_;
-  int commands_ = 0;
-  bool faulted_ = false, stopped_ = false;
+  int block_at_step_;
+  std::string record_;
+  int commands_ = 0, advances_ = 0;
+  bool faulted_ = false;
+  std::atomic<bool> stopped_{false};
+  std::mutex record_mutex_;
   Vector marker_rest_, contact_rest_, tools_;
   std::optional<MarkerFrame> last_;
+
+  void append(const char* event) {
+    if (record_.empty()) return;
+    const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
+                        std::chrono::steady_clock::now().time_since_epoch())
+                        .count();
+    std::lock_guard<std::mutex> lock(record_mutex_);
+    std::ofstream(record_, std::ios::app) << event << " " << ns << "\n";
+  }
 };
 
 }  // namespace
