@@ -35,12 +35,14 @@ void checkMeshSize(const Value& section, const char* anchor, double nodes, doubl
   if (!too_many_nodes && elements <= static_cast<double>(max_elements)) return;
   const double megabytes =
       (nodes * dimension * sizeof(double) + elements * nodes_per_element * sizeof(int)) / 1e6;
+  char size[32];
+  std::snprintf(size, sizeof size, "%.3g", megabytes);
   const char* key = too_many_nodes ? "max_nodes" : "max_elements";
   const std::string prefix = section.path().empty() ? "" : section.path() + ".";
   throw section.errorAt(
       anchor, what + " gives " + countText(nodes) + " nodes and " + countText(elements) +
-                  (nodes_per_element == 4 ? " tetrahedra" : " triangles") + " (about " +
-                  countText(megabytes) + " MB for the mesh alone, and a model on it needs many " +
+                  (nodes_per_element == 4 ? " tetrahedra" : " triangles") + " (about " + size +
+                  " MB for the mesh alone, and a model on it needs many " +
                   "times that), over the limit " + key + " = " +
                   std::to_string(too_many_nodes ? max_nodes : max_elements) + "; raise " + prefix +
                   key + " to allow it");

@@ -49,3 +49,56 @@ add_test(NAME configs.error.pd_step_preconditioner_needs_newton
                  "${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml"
                  "--set #1:1:27: error: model.step.preconditioner (pd): preconditioner applies to solver: newton only"
                  --set model.step.preconditioner=hessian)
+
+# Issue 16 (runtime half): the work a configuration implies is bounded, impossible models and
+# pipelines that can never be achieved are configuration errors, every error is located.
+set(pretension "${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml")
+set(liver "${PROJECT_SOURCE_DIR}/configs/liver/liver_retraction_jt.yaml")
+set(expect_error "${CMAKE_CURRENT_SOURCE_DIR}/expect_config_error.sh")
+function(softafford_config_error name config expected)
+  add_test(NAME configs.error.${name}
+           COMMAND "${expect_error}" $<TARGET_FILE:softafford> "${config}" "${expected}" ${ARGN})
+  set_tests_properties(configs.error.${name} PROPERTIES TIMEOUT 60)
+endfunction()
+# 1001 x 1001 nodes: refused from size and spacing before the mesh is generated (was 139 s and
+# 10 GB of validate), and the message names the key that raises the limit.
+softafford_config_error(mesh_nodes_bounded "${pretension}"
+  "--set #1:1:26: error: world.model.mesh.spacing: spacing 1e-04 on size [0.1, 0.1] gives 1002001 nodes and 2000000 triangles"
+  --set world.model.mesh.spacing=0.0001)
+softafford_config_error(mesh_nodes_limit_is_the_key "${pretension}"
+  "gives 441 nodes and 800 triangles (about 0.0167 MB for the mesh alone, and a model on it needs many times that), over the limit max_nodes = 100; raise world.model.mesh.max_nodes to allow it"
+  --set world.model.mesh.max_nodes=100)
+softafford_config_error(mesh_elements_bounded "${pretension}"
+  "over the limit max_elements = 799; raise world.model.mesh.max_elements to allow it"
+  --set world.model.mesh.max_elements=799)
+# dt: 10000 implied 5,000,000 world substeps per control period (the run never ended).
+softafford_config_error(world_substeps_bounded "${pretension}"
+  "pretension_jt.yaml:50:9: error: world.model.dt (sim_tissue): the control period dt = 10000 s over the world model's time step 0.002 s gives 5e+06 substeps per control period, over the limit of 10000 (raise max_substeps of the world"
+  --set dt=10000)
+# Values that make the PD step matrix impossible to factorise (validate exited 3).
+softafford_config_error(pd_density_impossible "${pretension}"
+  "--set #1:1:15: error: model.density (pd): this model's step matrix M/dt^2 + L cannot be factorised"
+  --set model.density=1e-297)
+softafford_config_error(pd_dt_impossible "${pretension}"
+  "--set #1:1:10: error: model.dt (pd): this model's step matrix M/dt^2 + L cannot be factorised"
+  --set model.dt=1e308)
+softafford_config_error(pd_pipeline_dt_impossible "${pretension}"
+  "pretension_jt.yaml:33:3: error: model (pd): this model's step matrix M/dt^2 + L cannot be factorised (matrix is not positive definite"
+  --set dt=1e308)
+softafford_config_error(pd_mesh_scale_impossible "${liver}"
+  "--set #1:1:18: error: model.mesh.scale (pd): this model's step matrix M/dt^2 + L cannot be factorised"
+  --set model.mesh.scale=1e-10)
+# No stop criterion: never achievable, unless the run says it is of fixed duration.
+softafford_config_error(stop_criterion_required "${pretension}"
+  "--set #1:1:6: error: stop (pipeline): no stop criterion: the run could never count as achieved"
+  "--set" "stop={}")
+softafford_config_error(stop_fixed_duration_alone "${pretension}"
+  "--set #1:1:23: error: stop.fixed_duration (pipeline): fixed_duration: true runs all max_steps; it cannot be combined with a criterion"
+  "--set" "stop={fixed_duration: true, loss_below: 1.0}")
+# Contact errors at the list entry (were `<unknown>: error: contacts (pd): ...`).
+softafford_config_error(contact_listed_twice "${pretension}"
+  "--set #1:1:14: error: contacts[1] (pipeline): contact node 55, as contacts[0] does: it is listed twice"
+  "--set" "contacts=[55,55]")
+softafford_config_error(contact_is_fixed "${pretension}"
+  "--set #1:1:14: error: contacts[1] (pipeline): contact node 5, a fixed node of the model"
+  "--set" "contacts=[55,5]")

@@ -11,22 +11,23 @@ namespace {
 
 // A valid pipeline; tests replace one line to break it.
 const char* const kValid =
-    "name: errors\n"               // 1
-    "max_steps: 10\n"              // 2
-    "dt: 0.01\n"                   // 3
-    "model:\n"                     // 4
-    "  plugin: test_model\n"       // 5
-    "  cells: 4\n"                 // 6
-    "world:\n"                     // 7
-    "  plugin: test_world\n"       // 8
-    "contacts: [12, 14]\n"         // 9
-    "markers: [7, 17]\n"           // 10
-    "features:\n"                  // 11
-    "  - plugin: test_feature\n"   // 12
-    "    offset: [0.004, 0.0]\n"   // 13
-    "controller:\n"                // 14
-    "  plugin: test_controller\n"  // 15
-    "  use_model: true\n";         // 16
+    "name: errors\n"                  // 1
+    "max_steps: 10\n"                 // 2
+    "dt: 0.01\n"                      // 3
+    "model:\n"                        // 4
+    "  plugin: test_model\n"          // 5
+    "  cells: 4\n"                    // 6
+    "world:\n"                        // 7
+    "  plugin: test_world\n"          // 8
+    "contacts: [12, 14]\n"            // 9
+    "markers: [7, 17]\n"              // 10
+    "features:\n"                     // 11
+    "  - plugin: test_feature\n"      // 12
+    "    offset: [0.004, 0.0]\n"      // 13
+    "controller:\n"                   // 14
+    "  plugin: test_controller\n"     // 15
+    "  use_model: true\n"             // 16
+    "stop: {loss_below: 1.0e-12}\n";  // 17
 
 std::string replaceLine(const std::string& text, int line, const std::string& replacement) {
   std::string out;
@@ -166,6 +167,16 @@ TEST(ConfigErrors, OverrideValuesAreTypeChecked) {
   expectError(c, "--set #1", "max_steps");
   Checked ok = check(kValid, {"--set", "contacts=[12, 13]", "--set", "max_steps=2"});
   EXPECT_EQ(ok.validate.status, 0) << ok.validate.err;
+}
+
+TEST(ConfigErrors, ContactErrorsNameTheListEntry) {
+  // Were `<unknown>: error: contacts (pd): contact node 12 is listed twice`.
+  Checked twice = check(kValid, {"--set", "contacts=[12,12]"});
+  expectError(twice, "--set #1:1:14: error: contacts[1] (pipeline)",
+              "contact node 12, as contacts[0] does: it is listed twice");
+  Checked resolved = check(replaceLine(kValid, 9, "contacts: [12, {position: [0.05, 0.05]}]"));
+  expectError(resolved, resolved.file + ":9:16: error: contacts[1] (pipeline)",
+              "this contact resolves to node 12, as contacts[0] does: it is listed twice");
 }
 
 TEST(ConfigErrors, UsageErrorsExitTwo) {

@@ -32,3 +32,9 @@ if(TARGET softafford)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/pretension_jt_run)
   set_tests_properties(sim_config_pretension_jt PROPERTIES TIMEOUT 600)
 endif()
+
+# Interrupts in the world's substeps and the PD solvers; the world's substep bound.
+add_executable(sim_interrupt_test interrupt_test.cpp)
+target_link_libraries(sim_interrupt_test PRIVATE softafford_sim_tissue_impl softafford_pd_impl
+                      GTest::gtest_main)
+gtest_discover_tests(sim_interrupt_test TEST_PREFIX "sim.")
