@@ -31,6 +31,12 @@ int interruptSignal() noexcept {
   return g_request_signal.load();
 }
 
+std::optional<double> msSinceInterruptRequest() noexcept {
+  const std::int64_t requested = g_request_ns.load();
+  if (requested < 0) return std::nullopt;
+  return static_cast<double>(monotonicNs() - requested) * 1e-6;
+}
+
 void clearInterruptRequest() noexcept {
   clearInterrupt();
   g_request_ns.store(-1);

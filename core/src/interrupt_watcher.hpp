@@ -17,6 +17,8 @@ namespace softafford::core {
 void recordInterruptRequest(int signal) noexcept;
 /// The signal of the last request (0 if none or not from a signal).
 int interruptSignal() noexcept;
+/// Milliseconds since the recorded request (nullopt if none was recorded).
+std::optional<double> msSinceInterruptRequest() noexcept;
 /// Clears the request (softafford::clearInterrupt()) and its record.
 void clearInterruptRequest() noexcept;
 

@@ -146,8 +146,10 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
     result.stop_reason = "fault: " + why;
     logger.log(LogLevel::Error, "run", why + " (all actuators stopped)");
   };
+  std::optional<double> stop_latency_ms;  // request -> actuators stopped by this thread
   auto interrupted = [&] {
     stopAll(p);
+    stop_latency_ms = msSinceInterruptRequest();
     result.interrupted = true;
     result.interrupt_signal = interruptSignal();
     result.stop_reason = "interrupted";
@@ -307,7 +309,9 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
   }
   if (!result.fault && !result.interrupted) stopAll(p);
   if (result.interrupted) {
-    const std::optional<double> latency = watcher->requestToStopMs();
+    // Whichever stopped the actuators first: the watcher, or this thread at a solver's check.
+    std::optional<double> latency = watcher->requestToStopMs();
+    if (!latency || (stop_latency_ms && *stop_latency_ms < *latency)) latency = stop_latency_ms;
     logger.log(
         LogLevel::Warning, "run",
         "interrupted after " + std::to_string(result.steps) + " steps" +
