@@ -10,7 +10,9 @@ StageTimings::StageTimings(std::vector<std::string> stages)
     : stages_(std::move(stages)), samples_(stages_.size()) {}
 
 void StageTimings::reserve(int steps) {
-  for (auto& s : samples_) s.reserve(static_cast<std::size_t>(steps));
+  // Up to 10^5 steps: max_steps is an upper bound, and 2e9 of it must not allocate 128 GB.
+  const int reserved = std::clamp(steps, 0, 100000);
+  for (auto& s : samples_) s.reserve(static_cast<std::size_t>(reserved));
 }
 
 TimingStats StageTimings::stats(int stage) const {

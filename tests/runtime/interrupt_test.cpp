@@ -36,15 +36,15 @@ std::vector<std::pair<std::string, std::int64_t>> events(const std::string& path
   return out;
 }
 
-struct Interrupted {
+struct InterruptedRun {
   int status = -1;
   std::string dir, record;
   std::int64_t signal_ns = 0, exit_ns = 0;
 };
 
 /// Runs toy_model_based with world step 3 blocking, sends `signal` once it blocks.
-Interrupted interruptBlockedStep(int signal) {
-  Interrupted r;
+InterruptedRun interruptBlockedStep(int signal) {
+  InterruptedRun r;
   const std::string base = test::freshDir("interrupt");
   r.dir = base + "/run";
   r.record = base + "/world.txt";
@@ -83,7 +83,7 @@ Interrupted interruptBlockedStep(int signal) {
   return r;
 }
 
-void expectInterruptedRun(const Interrupted& r, int expected_status) {
+void expectInterruptedRun(const InterruptedRun& r, int expected_status) {
   EXPECT_EQ(r.status, expected_status) << test::readFile(r.dir + "/run.log");
   // The order of events: the step blocked, the watcher stopped the actuator while the step
   // was still running (a stop only after the step would be a 20 s timeout, then "timeout"),
