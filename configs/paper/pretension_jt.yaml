@@ -36,7 +36,7 @@ model:
   youngs_modulus: 1.0e4
   poisson_ratio: 0.4
   density: 1000.0
-  step: {solver: local_global, iterations: 10}        # the authors' 10 PD iterations
+  step: {solver: local_global, iterations: 10, fixed_budget: true}  # the authors' 10 PD iterations
 
 world:
   plugin: sim_tissue

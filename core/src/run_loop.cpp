@@ -112,7 +112,8 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
   const int frames_every = static_cast<int>(root.at("output").getInt("frames_every"));
   const StrainMeasure strain_measure =
       p.limits.strain ? p.limits.strain->measure : StrainMeasure::AreaRatio;
-  StopCriteria stop(root.at("stop"), p.features.size());
+  // Built and checked with the pipeline (buildPipeline); a fresh copy per run.
+  StopCriteria stop = p.stop ? *p.stop : StopCriteria(root.at("stop"), p.features.size());
   SafetyFilter filter(d, l, p.limits.max_action_norm);
   StageTimings timings(kStageNames);
   timings.reserve(p.max_steps);
@@ -258,7 +259,14 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
       t0 = Clock::now();
       if (p.model) {
         const SolveReport report = p.model->step(action);
-        if (!report.converged) ++result.unconverged_model_steps;
+        if (report.fixed_budget) {
+          ++result.model_steps_at_fixed_budget;  // the configured budget: not a failure
+        } else if (!report.converged && ++result.unconverged_model_steps == 1) {
+          logger.warn("model", "step " + std::to_string(step) + " did not reach its tolerance (" +
+                                   report.method + "): " + report.message +
+                                   " (further ones are counted in "
+                                   "summary.json: unconverged_model_steps)");
+        }
       }
       timings.record(kModel, msSince(t0));
 

@@ -32,7 +32,10 @@ struct RunResult {
   std::string affordance_unit, affordance_detail;
   int deadline_overruns = 0;
   int clamped_actions = 0;
+  /// Model steps that failed to reach their solver's tolerance (a warning), and those that
+  /// used the fixed iteration budget the configuration chose (SolveReport::fixed_budget).
   int unconverged_model_steps = 0;
+  int model_steps_at_fixed_budget = 0;
   double loop_rate_hz = 0.0;
   std::vector<std::pair<std::string, TimingStats>> timing_ms;
 

@@ -8,6 +8,10 @@ const char* jacobianModeName(JacobianMode mode) {
   return mode == JacobianMode::Step ? "step" : "static";
 }
 
+std::string DeformationModel::convergeForwardSolves(double) {
+  return {};
+}
+
 void DeformationModel::setMarkers(std::vector<EmbeddedPoint> markers) {
   markers_ = std::move(markers);
   marker_matrix_ = embeddingMatrix(markers_, dimension(), nodeCount());

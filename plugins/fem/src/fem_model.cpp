@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -295,6 +296,19 @@ SolveReport FemModel::vectorJacobianProduct(JacobianMode mode, const Vector& dL_
   const Matrix z = solveFree(g);  // H symmetric: the adjoint solve uses H_ff itself
   dL_da -= assembly.hfc.transpose() * z.col(0);
   return report;
+}
+
+std::string FemModel::convergeForwardSolves(double) {
+  NewtonSettings& newton = settings_.newton;
+  newton.tolerance = std::min(newton.tolerance, 1e-12);
+  newton.max_iterations = std::max(newton.max_iterations, 100);
+  newton.line_search = true;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "newton with line search, relative residual %.3g (or round-off), at most %d "
+                "iterations",
+                newton.tolerance, newton.max_iterations);
+  return text;
 }
 
 }  // namespace softafford::fem

@@ -63,6 +63,9 @@ class FemModel : public DeformationModel {
   SolveReport solveStatic(const Vector& action) override;
   SolveReport jacobian(JacobianMode mode, Matrix& J) override;
   SolveReport vectorJacobianProduct(JacobianMode mode, const Vector& dL_dq, Vector& dL_da) override;
+  /// Newton to a relative residual of at most 1e-12 (or round-off), line search on: the
+  /// nodal `tolerance` has no direct counterpart in a residual test.
+  std::string convergeForwardSolves(double tolerance) override;
   void strain(StrainMeasure measure, Vector& per_element,
               SparseMatrix* gradient = nullptr) const override;
   double totalStrainEnergy() const override;

@@ -201,10 +201,13 @@ SolveReport PdModel::localGlobal(SystemMode mode, const Eigen::MatrixXd* Y, Eige
     }
   }
   if (system_->freeCount() == 0) report.converged = true;
+  report.tolerance = it.tolerance;
+  report.fixed_budget = !report.converged && it.fixed_budget;
   if (!report.converged)
     report.message = "pd: local/global stopped after " + std::to_string(report.iterations) +
                      " iterations with a nodal change of " + shortNumber(report.residual) +
-                     " m > tolerance " + shortNumber(it.tolerance) + " m";
+                     " m > tolerance " + shortNumber(it.tolerance) + " m" +
+                     (report.fixed_budget ? " (the configured fixed budget)" : "");
   return report;
 }
 
@@ -280,11 +283,28 @@ SolveReport PdModel::newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::Ma
     if (step_max <= it.tolerance) report.converged = true;
   }
   if (fallbacks > 0) report.method = "newton+pd-steps";
+  report.tolerance = it.tolerance;
+  // Only running out of iterations uses the budget; a failed line search is a failure.
+  report.fixed_budget = !report.converged && it.fixed_budget && report.message.empty();
   if (!report.converged && report.message.empty())
     report.message = "pd: Newton stopped after " + std::to_string(report.iterations) +
                      " iterations with a nodal change of " + shortNumber(report.residual) +
-                     " m > tolerance " + shortNumber(it.tolerance) + " m";
+                     " m > tolerance " + shortNumber(it.tolerance) + " m" +
+                     (report.fixed_budget ? " (the configured fixed budget)" : "");
   return report;
+}
+
+std::string PdModel::convergeForwardSolves(double tolerance) {
+  for (IterationSettings* it : {&settings_.step, &settings_.statics}) {
+    it->solver = ForwardSolver::Newton;
+    it->preconditioner = SensitivityPreconditioner::Hessian;
+    it->max_iterations = std::max(it->max_iterations, 200);
+    it->tolerance = tolerance;
+    it->fixed_budget = false;
+  }
+  return "newton (CG preconditioned by the Hessian factor), tolerance " + shortNumber(tolerance) +
+         " m on the largest nodal step, at most " + std::to_string(settings_.step.max_iterations) +
+         " iterations";
 }
 
 double PdModel::elasticEnergy() {

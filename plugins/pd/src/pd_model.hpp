@@ -43,6 +43,8 @@ class PdModel : public DeformationModel {
   SolveReport solveStatic(const Vector& action) override;
   SolveReport jacobian(JacobianMode mode, Matrix& J) override;
   SolveReport vectorJacobianProduct(JacobianMode mode, const Vector& dL_dq, Vector& dL_da) override;
+  /// Newton with the Hessian preconditioner for step() and solveStatic(), to `tolerance` m.
+  std::string convergeForwardSolves(double tolerance) override;
   void strain(StrainMeasure measure, Vector& per_element,
               SparseMatrix* gradient = nullptr) const override;
   double totalStrainEnergy() const override;

@@ -74,6 +74,7 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
   SolveReport report;
   const bool krylov = s.solver == SensitivitySolver::Krylov;
   report.method = krylov ? "krylov" : "fixed-point";
+  report.tolerance = s.tolerance;
   // X is the initial guess if it has the right shape (warm start), else zero.
   if (X.rows() != B.rows() || X.cols() != B.cols() || !X.allFinite()) X.setZero(B.rows(), B.cols());
   if (B.cols() == 0 || B.rows() == 0) return report;

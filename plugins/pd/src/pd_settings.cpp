@@ -73,6 +73,12 @@ std::shared_ptr<const ParameterSchema> iterationSchema(const char* default_solve
           "preconditions well (as jacobian.preconditioner: hessian; the PD matrix where the "
           "Hessian is not positive definite)");
   s->integer("iterations").defaultValue(iterations).min(1).max(100000).doc("maximum iterations");
+  s->boolean("fixed_budget")
+      .defaultValue(false)
+      .doc(
+          "`iterations` is a chosen budget (the authors' 10 PD iterations), not a limit: a solve "
+          "that uses all of it before reaching the tolerance is counted as "
+          "model_steps_at_fixed_budget in the run summary, not as unconverged");
   s->real("tolerance")
       .unit("m")
       .defaultValue(tolerance)
@@ -120,6 +126,7 @@ IterationSettings readIterations(const Value& section) {
       section.getString("solver") == "newton" ? ForwardSolver::Newton : ForwardSolver::LocalGlobal;
   s.max_iterations = static_cast<int>(section.getInt("iterations"));
   s.tolerance = section.getReal("tolerance");
+  s.fixed_budget = section.getBool("fixed_budget");
   s.preconditioner = section.getString("preconditioner") == "hessian"
                          ? SensitivityPreconditioner::Hessian
                          : SensitivityPreconditioner::PdMatrix;

@@ -43,6 +43,9 @@ struct IterationSettings {
   /// Newton only: what preconditions the CG solve of each Newton system (the Hessian factor
   /// is the one the Jacobian of the same mode uses, kept across calls).
   SensitivityPreconditioner preconditioner = SensitivityPreconditioner::Hessian;
+  /// `max_iterations` is a chosen budget (the authors' 10 PD iterations), not a limit: using
+  /// all of it before the tolerance is reached is reported as SolveReport::fixed_budget.
+  bool fixed_budget = false;
 };
 
 struct SensitivitySettings {

@@ -217,7 +217,7 @@ void SimTissueWorld::advanceTo(double t) {
       throw RuntimeFault(
           "sim_tissue: the world model diverged at t = " + std::to_string(sim_time_) + " s (" +
           report.method + ": " + report.message + ")");
-    if (!report.converged) {
+    if (!report.converged && !report.fixed_budget) {  // a chosen fixed budget is no failure
       ++unconverged_steps_;
       const std::string what = "world step at t = " + std::to_string(sim_time_) +
                                " s did not converge (" + report.method + ", " +

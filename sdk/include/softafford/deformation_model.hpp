@@ -36,6 +36,14 @@ struct SolveReport {
   bool converged = true;
   std::string method;   ///< "pd-local-global", "krylov", "fixed-point", "newton", ...
   std::string message;  ///< empty when converged
+  /// The tolerance `residual` had to reach (same unit: m for a nodal change, 1 for a relative
+  /// residual); 0 when the solver states none (e.g. a direct solve). `softafford check-model`
+  /// scales its bounds on the Jacobian and VJP with it.
+  double tolerance = 0.0;
+  /// The solver was configured to run a fixed number of iterations (a chosen budget, e.g. the
+  /// authors' 10 PD iterations) and used all of it: converged is false by design, which the
+  /// run summary counts apart from failures (model_steps_at_fixed_budget).
+  bool fixed_budget = false;
 };
 
 class DeformationModel {
@@ -80,6 +88,16 @@ class DeformationModel {
   /// dL/da = (dL/dq) J (size d*l) with one adjoint solve (paper eq. 15); dL_dq has size d*n.
   virtual SolveReport vectorJacobianProduct(JacobianMode mode, const Vector& dL_dq,
                                             Vector& dL_da) = 0;
+
+  /// Optional, for `softafford check-model`, which calls it on a second instance built from
+  /// the same parameters: from now on step() and solveStatic() solve to `tolerance` (m, the
+  /// largest nodal change of the last iteration, or the model's nearest equivalent) with a
+  /// solver that reaches it, so that finite differences of them are a reference for
+  /// jacobian() whatever solver the pipeline configured. Jacobian and VJP settings stay.
+  /// Returns what is now used (e.g. "newton, tolerance 1.4e-12 m, at most 200 iterations"),
+  /// or "" (the default) when the model has no such setting: check-model then differences
+  /// the model as configured, and says so.
+  virtual std::string convergeForwardSolves(double tolerance);
 
   /// Strain of every element at the current state (size: elements). If `gradient` is not
   /// null it receives d strain_e / dq, elements x (d*n), sparse.
