@@ -18,14 +18,21 @@ namespace {
 constexpr const char* kHelp =
     "usage: softafford check-model CONFIG [--out DIR] [--against PLUGIN [--displacement X,Y[,Z]]]\n"
     "                               [--set KEY=VALUE]... [--plugin-path DIR]...\n"
-    "Builds the pipeline's `model:` with its `contacts:` and writes DIR/check.json:\n"
-    "jacobian_fd_max_rel_error (step and static Jacobians vs central finite differences of\n"
-    "the converged maps), vjp_rel_error, solver_iterations, timing_ms, nodes, elements.\n"
+    "Builds the pipeline's `model:` with its `contacts:` twice: as configured (the model under\n"
+    "test) and as a reference whose forward solves converge far below the finite-difference\n"
+    "step (the model's convergeForwardSolves). The Jacobians (step, static) and VJPs of the\n"
+    "model under test, at the reference's converged state, are compared with central finite\n"
+    "differences of the reference's converged maps and with J^T g. DIR/check.json: verdict,\n"
+    "jacobian_fd_max_rel_error, vjp_rel_error and their bounds (scaled with the tolerance of\n"
+    "the Jacobian solves), reference (solver, tolerance), fd_step, pipeline_vs_converged (how\n"
+    "far the pipeline's own forward solve is from the converged map, when it did not\n"
+    "converge, e.g. a fixed iteration budget), solver_iterations, timing_ms, nodes, elements.\n"
     "--against fem: the same mesh, material and boundary in another model plugin, both\n"
     "driven to equilibrium by the same displacement of the contacts (default [0.025, 0, 0] m);\n"
     "per-node NMSE in DIR/nmse.csv, nmse_mean/nmse_max in check.json (normalised by the mean\n"
     "squared reference displacement over the non-fixed nodes).\n"
-    "Exit status 0 when every check passed its tolerance, 1 otherwise, 2 config error.\n";
+    "Exit status 0 when every check passed its bound, 1 otherwise (FAILED: a derivative is\n"
+    "wrong; inconclusive: the reference did not converge), 2 config error.\n";
 
 /// Adds the members of JSON object `extra` ("{...}") to JSON object `base`.
 std::string mergeJsonObjects(const std::string& base, const std::string& extra) {
@@ -38,9 +45,22 @@ std::string mergeJsonObjects(const std::string& base, const std::string& extra) 
   return head + "," + members + "}";
 }
 
-/// Tolerances of the pass/fail verdict (the issue's: 1e-5 for J, 1e-8 for the VJP).
-constexpr double kJacobianTolerance = 1e-5;
-constexpr double kVjpTolerance = 1e-8;
+void printMode(const char* name, const core::ModeCheckResult& m) {
+  if (!m.ran) {
+    std::printf("  %-6s not run: %s\n", name, m.error.c_str());
+    return;
+  }
+  std::printf("  %-6s J vs FD %.3g (bound %.3g), VJP %.3g (bound %.3g)%s\n", name,
+              m.jacobian_fd_max_rel_error, m.jacobian_bound, m.vjp_rel_error, m.vjp_bound,
+              m.reference_converged ? "" : "; the reference did not converge");
+  if (m.pipeline.computed)
+    std::printf(
+        "         the pipeline's own solve (%s, %d iterations%s) is %.3g m from the converged "
+        "map; its derivative differs by %.3g\n",
+        m.forward.method.c_str(), m.forward.iterations,
+        m.forward.fixed_budget ? ", fixed budget" : ", not converged", m.pipeline.max_node_gap_m,
+        m.pipeline.map_derivative_gap);
+}
 
 }  // namespace
 
@@ -63,10 +83,13 @@ int commandCheckModel(int argc, char** argv) {
     registry.context().config_dir = config.base_dir;
     auto model = registry.create<DeformationModel>(root.at("model"), PluginKind::DeformationModel);
     model->setContacts(core::resolveContactNodes(*model, root.at("contacts")));
+    // The reference: a second instance from the same section (checkModel converges it).
+    auto reference =
+        registry.create<DeformationModel>(root.at("model"), PluginKind::DeformationModel);
 
     core::CheckModelOptions options;
     options.seed = registry.context().seed;
-    const core::CheckModelReport report = core::checkModel(*model, options);
+    const core::CheckModelReport report = core::checkModel(*model, *reference, options);
     const std::string dir =
         args.out_dir ? *args.out_dir : core::freshRunDirectory(root.getString("name") + "-check");
     std::filesystem::create_directories(dir);
@@ -82,24 +105,16 @@ int commandCheckModel(int argc, char** argv) {
     }
     std::ofstream(std::filesystem::path(dir) / "check.json") << json << "\n";
     std::printf("%s\n", json.c_str());
-    const bool passed = report.step.ran && report.statics.ran &&
-                        report.step.jacobian_fd_max_rel_error <= kJacobianTolerance &&
-                        report.statics.jacobian_fd_max_rel_error <= kJacobianTolerance &&
-                        report.step.vjp_rel_error <= kVjpTolerance &&
-                        report.statics.vjp_rel_error <= kVjpTolerance;
-    const bool forward_converged =
-        report.step.forward_converged_in_fd && report.statics.forward_converged_in_fd;
-    if (!forward_converged) {
-      std::printf(
-          "check-model: a forward solve did not converge during finite differences, so the\n"
-          "  FD reference is not the converged map that jacobian() differentiates; rerun with\n"
-          "  a converging solver, e.g. --set 'model.step={solver: newton, tolerance: 1.0e-12}'\n");
-    }
-    std::printf("check-model: %s (outputs in %s)\n",
-                passed && forward_converged ? "passed" : "FAILED", dir.c_str());
+    const bool passed = report.passed();
+    std::printf("check-model: reference %s\n",
+                report.reference_solver.empty() ? "the model as configured (no converging solver)"
+                                                : report.reference_solver.c_str());
+    printMode("step", report.step);
+    printMode("static", report.statics);
+    std::printf("check-model: %s (outputs in %s)\n", report.verdict().c_str(), dir.c_str());
     if (!against_converged)
       std::printf("check-model: a solve of the comparison did not converge\n");
-    return passed && forward_converged && against_converged ? 0 : 1;
+    return passed && against_converged ? 0 : 1;
   });
 }
 

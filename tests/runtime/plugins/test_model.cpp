@@ -14,6 +14,9 @@ std::shared_ptr<const ParameterSchema> schema() {
   s->integer("cells").defaultValue(4).range(1, 50).doc("grid cells per edge");
   s->real("radius").unit("m").defaultValue(0.05).greaterThan(0).doc("influence radius");
   s->real("gain").defaultValue(1.0).greaterThan(0).doc("scale of the influence");
+  s->real("jacobian_error")
+      .defaultValue(0.0)
+      .doc("relative error deliberately put into jacobian() and the VJP (check-model must fail)");
   return s;
 }
 
@@ -23,7 +26,8 @@ class ToyModel final : public test_support::StateHoldingModel {
       : StateHoldingModel(toyGrid(params.getReal("size"), static_cast<int>(params.getInt("cells"))),
                           {}, context.dt),
         radius_(params.getReal("radius")),
-        gain_(params.getReal("gain")) {}
+        gain_(params.getReal("gain")),
+        jacobian_error_(params.getReal("jacobian_error")) {}
   void setContacts(const NodeList& nodes) override {
     for (int node : nodes)
       if (node < 0 || node >= mesh_.nodeCount()) throw RuntimeFault("contact node out of range");
@@ -46,11 +50,11 @@ class ToyModel final : public test_support::StateHoldingModel {
     return {1, 0.0, true, "toy-linear", ""};
   }
   SolveReport jacobian(JacobianMode, Matrix& J) override {
-    J = J_;
+    J = (1.0 + jacobian_error_) * J_;
     return {0, 0.0, true, "toy-linear", ""};
   }
   SolveReport vectorJacobianProduct(JacobianMode, const Vector& g, Vector& out) override {
-    out = J_.transpose() * g;
+    out = (1.0 + jacobian_error_) * (J_.transpose() * g);
     return {0, 0.0, true, "toy-linear", ""};
   }
   void strain(StrainMeasure, Vector& per_element, SparseMatrix* gradient) const override {
@@ -69,7 +73,7 @@ class ToyModel final : public test_support::StateHoldingModel {
   double totalStrainEnergy() const override { return 0.0; }
 
  private:
-  double radius_, gain_;
+  double radius_, gain_, jacobian_error_;
   Matrix J_;
 };
 

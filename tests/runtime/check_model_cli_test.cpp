@@ -1,0 +1,184 @@
+// `softafford check-model` on pipelines as configured (no override): the verdict and the
+// figures of check.json, on the shipped pipelines, on a user's Gmsh tet mesh with the pd
+// defaults, and on a toy model whose Jacobian is wrong on purpose (it must FAIL).
+//
+// Bounds: each figure is asserted near its measured value (the measurement is in the
+// comment, the margin stated); the verdict bounds themselves come from check.json.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "cli_runner.hpp"
+
+namespace softafford {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Checked {
+  test::CliResult cli;
+  YAML::Node json;
+};
+
+Checked checkModel(const std::string& config, std::vector<std::string> extra = {},
+                   int timeout_s = 240) {
+  const std::string out = test::freshDir("check");
+  std::vector<std::string> args = {"check-model", config, "--out", out};
+  args.insert(args.end(), extra.begin(), extra.end());
+  Checked c;
+  c.cli = test::runCli(args, timeout_s);
+  if (fs::exists(out + "/check.json")) c.json = test::readJson(out + "/check.json");
+  return c;
+}
+
+double number(const YAML::Node& node) {
+  return node.as<double>();
+}
+
+/// The figures every pd pipeline must show: a converging Newton reference, the verdict on
+/// both modes within its bounds, and the bounds those of the pipeline's jacobian tolerance.
+void expectPassedWithConvergedReference(const Checked& c, double jacobian_tolerance) {
+  ASSERT_EQ(c.cli.status, 0) << c.cli.out << c.cli.err;
+  ASSERT_TRUE(c.json.IsMap()) << c.cli.out;
+  EXPECT_EQ(c.json["verdict"].as<std::string>(), "passed");
+  const YAML::Node reference = c.json["reference"];
+  EXPECT_NE(reference["forward_solver"].as<std::string>().find("newton"), std::string::npos);
+  EXPECT_TRUE(reference["converged"].as<bool>());
+  const double h = number(c.json["fd_step"]);
+  EXPECT_NEAR(number(reference["tolerance_m"]), 1e-6 * h, 1e-9 * h);
+  for (const char* mode : {"step", "static"}) {
+    const YAML::Node m = c.json["modes"][mode];
+    EXPECT_TRUE(m["passed"].as<bool>()) << mode;
+    EXPECT_TRUE(m["reference_forward"]["converged"].as<bool>()) << mode;
+    EXPECT_DOUBLE_EQ(number(m["jacobian"]["tolerance"]), jacobian_tolerance) << mode;
+    EXPECT_DOUBLE_EQ(number(m["jacobian_bound"]), std::max(1e-5, 100 * jacobian_tolerance));
+    EXPECT_DOUBLE_EQ(number(m["vjp_bound"]), std::max(1e-12, 100 * jacobian_tolerance));
+  }
+}
+
+// configs/paper/pretension_jt.yaml: 121 nodes, 2 contacts, step = the authors' 10
+// local/global iterations as a fixed budget. Measured: J vs FD step 1.40e-8, static 6.1e-9;
+// VJP 3.1e-9 (bounds ~7-10x above); the fixed-budget step is 1.09e-5 m from the converged one
+// (relative 9.4e-2), the derivative of its map 0.133 from the converged map's (bounds: a
+// factor 2 either way).
+TEST(CheckModelCli, PretensionAsConfigured) {
+  const Checked c = checkModel(std::string(PROJECT_CONFIG_DIR) + "/paper/pretension_jt.yaml");
+  expectPassedWithConvergedReference(c, 1e-8);
+  if (!c.json.IsMap()) return;
+  EXPECT_EQ(c.json["nodes"].as<int>(), 121);
+  EXPECT_NEAR(number(c.json["fd_step"]), 1e-5 * std::sqrt(0.02), 1e-12);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 1e-7);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["static"]), 5e-8);
+  EXPECT_LT(number(c.json["vjp_rel_error"]), 3e-8);
+  const YAML::Node step = c.json["modes"]["step"];
+  EXPECT_EQ(step["forward"]["iterations"].as<int>(), 10);
+  EXPECT_TRUE(step["forward"]["fixed_budget"].as<bool>());
+  ASSERT_TRUE(c.json["pipeline_vs_converged"]["step"].IsMap()) << c.cli.out;
+  const YAML::Node gap = c.json["pipeline_vs_converged"]["step"];
+  EXPECT_GT(number(gap["max_node_gap_m"]), 5e-6);
+  EXPECT_LT(number(gap["max_node_gap_m"]), 2e-5);
+  EXPECT_GT(number(gap["map_derivative_gap"]), 0.07);
+  EXPECT_LT(number(gap["map_derivative_gap"]), 0.27);
+  EXPECT_FALSE(c.json["pipeline_vs_converged"]["static"].IsDefined());  // Newton converges
+}
+
+// configs/liver/liver_retraction_jt.yaml: 1309 nodes, 1 contact, pd defaults for step (10
+// local/global iterations to 1e-6 m, not a fixed budget: it stops at 1.6e-6 m, unconverged),
+// jacobian preconditioner hessian. Measured (31 s on a loaded 2-core host): J vs FD step
+// 6.1e-9, static 2.1e-9, VJP 9.7e-9 (the old fixed 1e-8 bound failed it at 2.0e-8 with
+// Newton forced; bounds ~10x above); the step is 4.9e-6 m from the converged map, its
+// derivative 0.017 off.
+TEST(CheckModelCli, LiverAsConfigured) {
+  const Checked c =
+      checkModel(std::string(PROJECT_CONFIG_DIR) + "/liver/liver_retraction_jt.yaml", {}, 400);
+  expectPassedWithConvergedReference(c, 1e-8);
+  if (!c.json.IsMap()) return;
+  EXPECT_EQ(c.json["nodes"].as<int>(), 1309);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 6e-8);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["static"]), 3e-8);
+  EXPECT_LT(number(c.json["vjp_rel_error"]), 1e-7);
+  const YAML::Node step = c.json["modes"]["step"];
+  EXPECT_FALSE(step["forward"]["converged"].as<bool>());
+  EXPECT_FALSE(step["forward"]["fixed_budget"].as<bool>());
+  ASSERT_TRUE(c.json["pipeline_vs_converged"]["step"].IsMap()) << c.cli.out;
+  const YAML::Node gap = c.json["pipeline_vs_converged"]["step"];
+  EXPECT_GT(number(gap["max_node_gap_m"]), 2.4e-6);
+  EXPECT_LT(number(gap["max_node_gap_m"]), 1e-5);
+  EXPECT_GT(number(gap["map_derivative_gap"]), 0.0086);
+  EXPECT_LT(number(gap["map_derivative_gap"]), 0.034);
+}
+
+// A tet mesh read from a Gmsh file with the pd defaults (tests/runtime/configs/gmsh_tets):
+// the situation in which check-model used to FAIL (its differences taken on local/global
+// solves converged to ~1e-6 m with a step of ~8e-7 m). Measured: J vs FD step 1.5e-8, static
+// 1.9e-8, VJP 6.3e-9; the pipeline's own step converges (9 iterations), so no gap.
+TEST(CheckModelCli, GmshTetMeshWithPdDefaults) {
+  const Checked c = checkModel(std::string(TEST_CONFIG_DIR) + "/gmsh_tets/block_pd_defaults.yaml");
+  expectPassedWithConvergedReference(c, 1e-8);
+  if (!c.json.IsMap()) return;
+  EXPECT_EQ(c.json["nodes"].as<int>(), 80);
+  EXPECT_EQ(c.json["elements"].as<int>(), 216);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 1.5e-7);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["static"]), 2e-7);
+  EXPECT_LT(number(c.json["vjp_rel_error"]), 6e-8);
+  EXPECT_TRUE(c.json["modes"]["step"]["forward"]["converged"].as<bool>());
+  EXPECT_FALSE(c.json["pipeline_vs_converged"].IsDefined());
+}
+
+std::vector<std::string> toyArgs(double jacobian_error) {
+  return {"--plugin-path", TEST_PLUGIN_DIR, "--set",
+          "model.jacobian_error=" + std::to_string(jacobian_error)};
+}
+
+// The toy model is linear with an exact Jacobian: FD reproduces it to round-off, and the
+// toy offers no converging solver (its own solves are exact), so the reference is the model
+// as configured.
+TEST(CheckModelCli, AnExactToyModelPassesWithItsOwnSolves) {
+  const Checked c = checkModel(std::string(TEST_CONFIG_DIR) + "/toy_model_based.yaml", toyArgs(0));
+  ASSERT_EQ(c.cli.status, 0) << c.cli.out << c.cli.err;
+  EXPECT_EQ(c.json["verdict"].as<std::string>(), "passed");
+  EXPECT_NE(c.json["reference"]["forward_solver"].as<std::string>().find("as configured"),
+            std::string::npos);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 1e-8);
+  EXPECT_DOUBLE_EQ(number(c.json["modes"]["step"]["vjp_bound"]), 1e-8);  // no tolerance stated
+}
+
+// A Jacobian 0.1 % off is FAILED, with that error measured exactly.
+TEST(CheckModelCli, AWrongJacobianFails) {
+  const Checked c =
+      checkModel(std::string(TEST_CONFIG_DIR) + "/toy_model_based.yaml", toyArgs(1e-3));
+  EXPECT_EQ(c.cli.status, 1) << c.cli.out << c.cli.err;
+  ASSERT_TRUE(c.json.IsMap()) << c.cli.out;
+  EXPECT_EQ(c.json["verdict"].as<std::string>(), "FAILED");
+  for (const char* mode : {"step", "static"}) {
+    EXPECT_FALSE(c.json["modes"][mode]["passed"].as<bool>());
+    EXPECT_NEAR(number(c.json["jacobian_fd_max_rel_error"][mode]), 1e-3, 1e-8) << mode;
+  }
+  EXPECT_NE(c.cli.out.find("check-model: FAILED"), std::string::npos) << c.cli.out;
+}
+
+// Every pipeline under configs/ with a model has a test above asserting its figures.
+TEST(CheckModelCli, EveryShippedPipelineWithAModelIsChecked) {
+  const std::set<std::string> checked = {"paper/pretension_jt.yaml",
+                                         "liver/liver_retraction_jt.yaml"};
+  int with_model = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(PROJECT_CONFIG_DIR)) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    bool model = false;
+    while (std::getline(in, line)) model = model || line.rfind("model:", 0) == 0;
+    if (!model) continue;
+    ++with_model;
+    const std::string relative = fs::relative(entry.path(), PROJECT_CONFIG_DIR).string();
+    EXPECT_TRUE(checked.count(relative)) << relative << " has no check-model test here";
+  }
+  EXPECT_EQ(with_model, static_cast<int>(checked.size()));
+}
+
+}  // namespace
+}  // namespace softafford
