@@ -16,7 +16,7 @@ namespace {
 constexpr const char* kRunHelp =
     "usage: softafford run CONFIG [options]\n"
     "  --out DIR            output directory (default: a fresh runs/<name>-<time>)\n"
-    "  --set KEY=VALUE      override a value; KEY is a dotted path (features[0].factor),\n"
+    "  --set KEY=VALUE      override a value; KEY is a dotted path (features[0].target_factor),\n"
     "                       VALUE is YAML: --set contacts=[77,118] --set "
     "controller.plugin=adaptive\n"
     "  --plugin-path DIR    search DIR for plugins first (repeatable)\n"
@@ -27,8 +27,11 @@ constexpr const char* kRunHelp =
 
 constexpr const char* kValidateHelp =
     "usage: softafford validate CONFIG [--set KEY=VALUE]... [--plugin-path DIR]...\n"
-    "Checks everything `run` checks (YAML, every key and value, every plugin, contacts,\n"
-    "markers) without running. Exit status 0 if valid, 2 otherwise.\n";
+    "Checks everything `run` checks before its first step (YAML, every key and value, every\n"
+    "plugin built and wired, contacts, markers, vector lengths against the dimension, the stop\n"
+    "criteria against the feature components, the controller's reset) without running: a\n"
+    "pipeline that validates never fails `run` with a configuration error.\n"
+    "Exit status 0 if valid, 2 otherwise.\n";
 
 void onSignal(int) {
   core::requestStop();

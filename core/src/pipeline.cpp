@@ -78,6 +78,15 @@ ControlLimits readLimits(const Value& controller) {
   return limits;
 }
 
+/// The lengths a plugin's schema ties to the pipeline's dimension (lengthInDimensions).
+void checkLengths(PluginRegistry& registry, const Value& section, int dimension, int markers) {
+  const std::string plugin = section.getString("plugin");
+  std::vector<Diagnostic> problems;
+  checkDimensionLengths(registry.load(plugin)->schema(), section, dimension, markers, plugin,
+                        problems);
+  if (!problems.empty()) throw ConfigError(problems);
+}
+
 }  // namespace
 
 NodeList resolveContactNodes(const DeformationModel& model, const Value& contacts,
@@ -207,6 +216,7 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
   // Features.
   const auto& feature_sections = root.at("features").asList();
   for (std::size_t f = 0; f < feature_sections.size(); ++f) {
+    checkLengths(registry, feature_sections[f], p.dimension, p.markerCount());
     auto feature =
         registry.create<FeatureDescriptor>(feature_sections[f], PluginKind::FeatureDescriptor);
     feature->configure(p.dimension, p.markerCount());
@@ -216,6 +226,7 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
 
   // Controller.
   const Value& controller = root.at("controller");
+  checkLengths(registry, controller, p.dimension, p.markerCount());
   p.controller = registry.create<Controller>(controller, PluginKind::Controller);
   note("controller", controller);
   if (p.controller->requiresModel() && !p.model)
@@ -225,12 +236,17 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
 
   if (root.has("affordance")) {
     const Value& metric = root.at("affordance").at("metric");
+    checkLengths(registry, metric, p.dimension, p.markerCount());
     p.affordance = registry.create<AffordanceMetric>(metric, PluginKind::AffordanceMetric);
     note("affordance", metric);
     if (!p.model)
       throw root.at("affordance")
           .error("the affordance stage needs a `model:` section", "pipeline");
   }
+
+  // The checks `run` makes before its first step, made here so that `validate` makes them.
+  p.stop.emplace(root.at("stop"), p.features.size());
+  p.controller->reset(p.dimension, p.contactCount(), p.markerCount());
   return pipeline;
 }
 

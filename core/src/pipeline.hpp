@@ -9,6 +9,7 @@
 #include "feature_stack.hpp"
 #include "pipeline_config.hpp"
 #include "softafford/plugin.hpp"
+#include "stop_criteria.hpp"
 
 namespace softafford::core {
 
@@ -33,6 +34,7 @@ struct Pipeline {
   std::shared_ptr<Controller> controller;
   std::shared_ptr<AffordanceMetric> affordance;  ///< optional
   FeatureStack features;
+  std::optional<StopCriteria> stop;  ///< the `stop:` criteria, checked against the features
 
   NodeList contact_nodes;  ///< model nodes of the contacts (empty without a model)
   Vector contact_rest;     ///< d*l rest positions of the contacts, m
@@ -51,8 +53,11 @@ struct Pipeline {
 NodeList resolveContactNodes(const DeformationModel& model, const Value& contacts,
                              Vector* rest_positions = nullptr);
 
-/// Builds every plugin of a validated config and wires contacts, markers and features.
-/// Throws ConfigError (anchored in the YAML) or RuntimeFault.
+/// Builds every plugin of a validated config and wires contacts, markers and features, then
+/// makes every check `run` makes before its first step (stop criteria against the feature
+/// components, the controller's reset(), the features at the markers' rest positions), so
+/// that `validate` and `run` reject the same pipelines. Throws ConfigError (anchored in the
+/// YAML) or RuntimeFault.
 std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& registry);
 
 }  // namespace softafford::core

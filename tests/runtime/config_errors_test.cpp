@@ -168,6 +168,72 @@ TEST(ConfigErrors, OverrideValuesAreTypeChecked) {
   EXPECT_EQ(ok.validate.status, 0) << ok.validate.err;
 }
 
+TEST(ConfigErrors, StopBoundsMustMatchTheFeatureComponents) {
+  // test_feature has d*e = 4 components; 3 bounds are neither 1 nor 4. `validate` must say
+  // so, not only `run` (the stop criteria are built with the pipeline).
+  Checked c = check(replaceLine(
+      kValid, 2, "max_steps: 10\nstop: {feature_error_below: [1.0e-4, 1.0e-4, 1.0e-4]}"));
+  expectError(c, c.file + ":3:29: error: stop.feature_error_below (pipeline)",
+              "expected 1 or 4 bounds (one per feature component), got 3");
+}
+
+TEST(ConfigErrors, VectorLengthTiedToTheDimensionIsCheckedByTheCore) {
+  // test_feature declares offset with lengthInDimensions() and checks nothing itself.
+  Checked c = check(replaceLine(kValid, 13, "    offset: [0.004, 0.0, 0.0]"));
+  expectError(c, c.file + ":13:13: error: features[0].offset (test_feature)",
+              "expected d = 2 numbers (the pipeline is 2D), got 3");
+}
+
+TEST(ConfigErrors, ListElementKeysViaSetGetASuggestion) {
+  Checked c = check(kValid, {"--set", "features[0].offst=[0.001, 0.0]"});
+  expectError(c, "--set #1", "features[0].offst");
+  EXPECT_NE(c.validate.err.find("did you mean 'offset'"), std::string::npos) << c.validate.err;
+  Checked word = check(kValid, {"--set", "features[0].markers=3"});
+  EXPECT_NE(word.validate.err.find("did you mean 'expect_markers'"), std::string::npos)
+      << word.validate.err;
+}
+
+// The corpus of broken pipelines above, and the valid ones: `validate` and `run` reach the
+// same verdict (exit 2 with the same diagnostics, or neither exits 2).
+TEST(ConfigErrors, ValidateAndRunAgreeOnTheCorpus) {
+  struct Case {
+    std::string text;
+    std::vector<std::string> extra;
+    bool error;  // a configuration error (exit 2) expected
+  };
+  const std::string stop = "max_steps: 10\nstop: {feature_error_below: ";
+  std::vector<Case> corpus = {
+      {kValid, {}, false},
+      {replaceLine(kValid, 2, "max_step: 10"), {}, true},
+      {replaceLine(kValid, 3, "dt: fast"), {}, true},
+      {replaceLine(kValid, 6, "  cells: 500"), {}, true},
+      {replaceLine(kValid, 16, "  use_modle: true"), {}, true},
+      {replaceLine(kValid, 15, "  plugin: test_controler"), {}, true},
+      {replaceLine(kValid, 13, "    expect_markers: 3"), {}, true},
+      {replaceLine(kValid, 13, "    offset: [0.004, 0.0, 0.0]"), {}, true},
+      {replaceLine(kValid, 2, stop + "[1.0e-4, 1.0e-4]}"), {}, true},
+      {replaceLine(kValid, 2, stop + "[1.0e-4, 1.0e-4, 1.0e-4, 1.0e-4]}"), {}, false},
+      {replaceLine(kValid, 2, stop + "[1.0e-4]}"), {}, false},
+      {replaceLine(kValid, 9, "contacts: [12, 14"), {}, true},
+      {kValid, {"--set", "controller.gian=2"}, true},
+      {kValid, {"--set", "max_steps=[1,2]"}, true},
+      {kValid, {"--set", "features[0].offset=[1.0]"}, true},
+      {kValid, {"--set", "features[0].factor=1.0"}, true},
+  };
+  for (const char* name : {"toy_model_based.yaml", "toy_model_free.yaml", "toy_bench.yaml"})
+    corpus.push_back({test::readFile(std::string(TEST_CONFIG_DIR) + "/" + name), {}, false});
+  for (const Case& c : corpus) {
+    const Checked result = check(c.text, c.extra);
+    SCOPED_TRACE(c.text.substr(0, 300) + (c.extra.empty() ? "" : " " + c.extra.back()));
+    EXPECT_EQ(result.validate.status, c.error ? 2 : 0) << result.validate.err;
+    EXPECT_EQ(result.run.status == 2, c.error)
+        << "run " << result.run.status << ": " << result.run.err;
+    if (c.error) {
+      EXPECT_EQ(result.validate.err, result.run.err);
+    }
+  }
+}
+
 TEST(ConfigErrors, UsageErrorsExitTwo) {
   EXPECT_EQ(test::runCli({"run"}).status, 2);
   EXPECT_EQ(test::runCli({"run", "a.yaml", "--bogus"}).status, 2);
