@@ -148,6 +148,20 @@ ParameterSpec& ParameterSpec::kind(PluginKind k) {
   return *this;
 }
 
+ParameterSpec& ParameterSpec::lengthInDimensions(std::vector<int> multiples) {
+  for (int k : multiples)
+    if (k < 1 && k != kMarkersInUse)
+      throw std::invalid_argument("ParameterSpec::lengthInDimensions: multiple " +
+                                  std::to_string(k) + " for '" + name_ + "'");
+  if (type_ != ParameterType::RealVector || multiples.empty())
+    throw std::invalid_argument(
+        "ParameterSpec::lengthInDimensions needs a real vector and a "
+        "multiple, for '" +
+        name_ + "'");
+  dimension_multiples_ = std::move(multiples);
+  return *this;
+}
+
 namespace schema_detail {
 
 std::string typePhrase(const ParameterSpec& spec) {
@@ -157,6 +171,7 @@ std::string typePhrase(const ParameterSpec& spec) {
     case ParameterType::Choice:
       return "one of " + joinWords(spec.choiceList());
     case ParameterType::RealVector:
+      if (!spec.dimensionMultiples().empty()) return "real vector of " + dimensionPhrase(spec);
       return sized ? "real vector of " + countPhrase(spec.minSize(), spec.maxSize(), "")
                    : "real vector";
     case ParameterType::IntList:

@@ -42,6 +42,8 @@ void replaceKeepingOrigin(Value& v, Value replacement);
 std::string countPhrase(int min_size, int max_size, const std::string& noun);
 /// "real", "real vector of 2 to 3", "one of step, static", "model plugin", ...
 std::string typePhrase(const ParameterSpec& spec);
+/// The lengths of ParameterSpec::lengthInDimensions(): "d", "d or d*markers", "2*d".
+std::string dimensionPhrase(const ParameterSpec& spec);
 /// "> 0", ">= 0 and <= 1", or "" without bounds.
 std::string boundsPhrase(const ParameterSpec& spec);
 

@@ -163,14 +163,33 @@ TEST(MultiPoint, TwoTargetSourcesIsAConfigError) {
   EXPECT_NE(message.find("give one of"), std::string::npos) << message;
 }
 
-TEST(MultiPoint, WrongTargetSizeIsAConfigError) {
-  const std::string message = configErrorOf([] {
-    makeMultiPoint({{"targets", Value::reals({0, 0, 0}, at(6, 14))}}, 2, 2);
-  });
-  EXPECT_NE(message.find("pipeline.yaml:6:14: error: features[0].targets (multi_point)"),
+TEST(MultiPoint, TargetAndOffsetLengthsAreDeclaredInTheSchema) {
+  // The core checks them (checkDimensionLengths) before configure(): d*k targets, d or d*k
+  // offsets, with k the markers the feature uses.
+  auto problems = [](Value::MapEntries entries, int d, int e) {
+    const Value section = featureSection(*multiPointSchema(), std::move(entries));
+    std::vector<Diagnostic> out;
+    checkDimensionLengths(*multiPointSchema(), section, d, e, "multi_point", out);
+    return out;
+  };
+  const auto wrong = problems({{"targets", Value::reals({0, 0, 0}, at(6, 14))}}, 2, 2);
+  ASSERT_EQ(wrong.size(), 1u);
+  EXPECT_EQ(wrong[0].str(),
+            "pipeline.yaml:6:14: error: features[0].targets (multi_point): expected d*markers = "
+            "2*2 = 4 numbers (the pipeline is 2D), got 3");
+  EXPECT_TRUE(problems({{"targets", Value::reals({0, 0, 0, 0})}}, 2, 2).empty());
+  EXPECT_TRUE(problems({{"offsets", Value::reals({0, 0, 0})}}, 3, 4).empty());
+  EXPECT_TRUE(problems({{"offsets", Value::reals({0, 0, 0, 0, 0, 0})},
+                        {"markers", Value::integers({1, 3})}},
+                       3, 4)
+                  .empty());
+  const auto offsets = problems({{"offsets", Value::reals({0, 0, 0, 0}, at(7, 14))}}, 3, 4);
+  ASSERT_EQ(offsets.size(), 1u);
+  EXPECT_NE(offsets[0].message.find("expected d = 3 or d*markers = 3*4 = 12 numbers"),
             std::string::npos)
-      << message;
-  EXPECT_NE(message.find("expects d*k = 4 values"), std::string::npos) << message;
+      << offsets[0].message;
+  EXPECT_EQ(multiPointSchema()->find("offsets")->summary(),
+            "real vector of d or d*markers, m, optional");
 }
 
 TEST(MultiPoint, OutOfRangeMarkerNamesFeatureAndLine) {

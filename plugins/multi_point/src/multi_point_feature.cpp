@@ -23,10 +23,12 @@ std::shared_ptr<const ParameterSchema> multiPointSchema() {
   schema->realVector("targets", 1, -1)
       .unit("m")
       .optional()
+      .lengthInDimensions({ParameterSpec::kMarkersInUse})
       .doc("absolute target positions, d*k values in the order of `markers`");
   schema->realVector("offsets", 1, -1)
       .unit("m")
       .optional()
+      .lengthInDimensions({1, ParameterSpec::kMarkersInUse})
       .doc("target displacements from the initial positions: d values (every marker) or d*k");
   schema->path("target_file")
       .optional()
@@ -67,25 +69,8 @@ void MultiPointFeature::configure(int dimension, int marker_count) {
   marker_count_ = marker_count;
   const int o = size();
   weights_ = expandFeatureWeights(params_, "weights", o, o, 0.0, name_);
-  if (params_.has("targets") && params_.getVector("targets").size() != o) {
-    throw params_.errorAt("targets",
-                          "expects d*k = " + std::to_string(o) + " values (" +
-                              std::to_string(markers_.size()) + " markers in " +
-                              std::to_string(dimension) + "D), got " +
-                              std::to_string(params_.getVector("targets").size()),
-                          name_);
-  }
-  if (params_.has("offsets")) {
-    const Index n = params_.getVector("offsets").size();
-    if (n != dimension && n != o) {
-      throw params_.errorAt("offsets",
-                            "expects d = " + std::to_string(dimension) +
-                                " values (one offset for "
-                                "every marker) or d*k = " +
-                                std::to_string(o) + ", got " + std::to_string(n),
-                            name_);
-    }
-  }
+  // The lengths of targets (d*k) and offsets (d or d*k) are declared in the schema
+  // (lengthInDimensions) and checked by the core before configure().
   if (params_.has("target_file")) {
     file_targets_ =
         targetsInMarkerOrder(file_rows_, markers_, dimension, params_.getString("target_file"),

@@ -76,6 +76,13 @@ class ParameterSpec {
   ParameterSpec& size(int min_size, int max_size);                    ///< for vectors and lists
   ParameterSpec& schema(std::shared_ptr<const ParameterSchema> sub);  ///< Section(List)
   ParameterSpec& kind(PluginKind k);                                  ///< Plugin(List)
+  /// RealVector whose length is k*d, d the pipeline's dimension, for a k in `multiples`
+  /// (kMarkersInUse: the number of markers the section uses, its `markers:` list if given,
+  /// else every pipeline marker). d is known only when the pipeline is built, so the core
+  /// checks it then (checkDimensionLengths), before the plugin's configure(), with the error
+  /// at the key: a feature needs no size check of its own.
+  ParameterSpec& lengthInDimensions(std::vector<int> multiples = {1});
+  static constexpr int kMarkersInUse = -1;
 
   const std::string& name() const { return name_; }
   ParameterType type() const { return type_; }
@@ -93,6 +100,8 @@ class ParameterSpec {
   int maxSize() const { return max_size_; }  ///< -1: unbounded
   const std::shared_ptr<const ParameterSchema>& subSchema() const { return sub_; }
   std::optional<PluginKind> pluginKind() const { return kind_; }
+  /// The k of lengthInDimensions(); empty when the length is not tied to the dimension.
+  const std::vector<int>& dimensionMultiples() const { return dimension_multiples_; }
   /// "real, Pa, > 0, default 10000" — for `softafford plugins NAME`.
   std::string summary() const;
 
@@ -110,6 +119,7 @@ class ParameterSpec {
   int min_size_ = 0, max_size_ = -1;
   std::shared_ptr<const ParameterSchema> sub_;
   std::optional<PluginKind> kind_;
+  std::vector<int> dimension_multiples_;
 };
 
 /// Callback used during validation to validate nested plugin sections (Plugin/PluginList
@@ -161,6 +171,14 @@ class ParameterSchema {
   std::vector<ParameterSpec> specs_;
   std::vector<std::string> extra_keys_;
 };
+
+/// Checks the lengths declared with lengthInDimensions() in `section` (already validated
+/// against `schema`; nested sections too) for the pipeline's `dimension` and `marker_count`,
+/// appending one diagnostic per problem ("expected d = 3 numbers, got 2"). Defined in
+/// dimension_length.cpp.
+void checkDimensionLengths(const ParameterSchema& schema, const Value& section, int dimension,
+                           int marker_count, const std::string& plugin,
+                           std::vector<Diagnostic>& out);
 
 /// The closest candidate to `word` by edit distance, or "" if none is close enough.
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);

@@ -9,7 +9,8 @@ std::shared_ptr<const ParameterSchema> schema() {
   s->realVector("offset", 2, 3)
       .unit("m")
       .defaultValue(std::vector<double>{0.01, 0.0})
-      .doc("target displacement of every marker");
+      .lengthInDimensions()
+      .doc("target displacement of every marker (d numbers; the core checks the length)");
   s->integer("expect_markers").defaultValue(-1).doc("if >= 0, the marker count required");
   return s;
 }
@@ -25,9 +26,6 @@ class PointsFeature final : public FeatureDescriptor {
       throw params_.errorAt("expect_markers",
                             "test_feature needs " + std::to_string(expect_) +
                                 " markers, the pipeline has " + std::to_string(marker_count),
-                            "test_feature");
-    if (offset_.size() != dimension)
-      throw params_.errorAt("offset", "expected " + std::to_string(dimension) + " numbers",
                             "test_feature");
     d_ = dimension, e_ = marker_count;
   }
