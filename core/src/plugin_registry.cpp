@@ -100,13 +100,34 @@ std::vector<std::string> PluginRegistry::availableNames() const {
   return {names.begin(), names.end()};
 }
 
+std::string PluginRegistry::misnamedFiles(const std::string& name) const {
+  std::string note;
+  for (const auto& dir : search_path_) {
+    std::error_code ec;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string file_name = pluginNameOfFile(it->path().filename().string());
+      if (file_name.empty() || file_name == name || !it->is_regular_file(ec)) continue;
+      try {
+        if (PluginLibrary::open(it->path().string())->name() != name) continue;
+      } catch (const PluginLoadError&) {
+        continue;  // not loadable at all: `softafford plugins` says why
+      }
+      note += "; " + it->path().string() + " declares plugin '" + name +
+              "' in its descriptor, but a plugin NAME is loaded from the file softafford_NAME.so " +
+              "(this file is found as '" + file_name + "'): rename it to " + kPrefix + name +
+              kSuffix + " or build it with softafford_add_plugin(" + name + " ...)";
+    }
+  }
+  return note;
+}
+
 std::shared_ptr<PluginLibrary> PluginRegistry::load(const std::string& name) {
   if (auto it = loaded_.find(name); it != loaded_.end()) return it->second;
   const auto files = filesNamed(name);
   if (files.empty()) {
     throw PluginLoadError("plugin '" + name + "' not found; searched: " +
                           (search_path_.empty() ? "(no directories)" : join(search_path_, ", ")) +
-                          "; available: " + join(availableNames(), ", "));
+                          "; available: " + join(availableNames(), ", ") + misnamedFiles(name));
   }
   if (files.size() > 1) {
     throw PluginLoadError("two plugins named '" + name + "': " + join(files, " and ") +

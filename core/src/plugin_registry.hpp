@@ -54,6 +54,9 @@ class PluginRegistry : public PluginFactory {
 
  private:
   std::vector<std::string> filesNamed(const std::string& name) const;
+  /// "; FILE declares plugin 'NAME' ..." for every file on the path whose descriptor declares
+  /// `name` under another file name (why `name` is not found), else "".
+  std::string misnamedFiles(const std::string& name) const;
   std::vector<std::string> search_path_;
   Logger& logger_;
   std::map<std::string, std::shared_ptr<PluginLibrary>> loaded_;

@@ -72,6 +72,36 @@ TEST(Registry, RefusesDescriptorNameThatDiffersFromFile) {
   }
 }
 
+TEST(Registry, TheNameADescriptorDeclaresIsMissingWithTheReason) {
+  // A pipeline asks for `other_name`, the name the descriptor declares: the error says which
+  // file declares it and why it is not found under that name.
+  PluginRegistry registry({std::string(BAD_PLUGIN_DIR) + "/wrongname"}, stderrLogger());
+  try {
+    registry.load("other_name");
+    FAIL() << "loaded";
+  } catch (const PluginLoadError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("plugin 'other_name' not found"), std::string::npos) << message;
+    EXPECT_NE(message.find("wrongname/softafford_wrongname.so declares plugin 'other_name' in "
+                           "its descriptor, but a plugin NAME is loaded from the file "
+                           "softafford_NAME.so (this file is found as 'wrongname'): rename it "
+                           "to softafford_other_name.so"),
+              std::string::npos)
+        << message;
+  }
+  // Through `validate`, at the pipeline's `plugin:` key.
+  const std::string file = test::freshDir("misnamed") + "/pipeline.yaml";
+  std::string text = test::readFile(std::string(TEST_CONFIG_DIR) + "/toy_model_based.yaml");
+  text.replace(text.find("plugin: test_feature"), 20, "plugin: other_name");
+  test::writeFile(file, text);
+  const test::CliResult r =
+      test::runCli({"validate", file, "--plugin-path", TEST_PLUGIN_DIR, "--plugin-path",
+                    std::string(BAD_PLUGIN_DIR) + "/wrongname"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("declares plugin 'other_name' in its descriptor"), std::string::npos)
+      << r.err;
+}
+
 TEST(Registry, DuplicateNamesAreAnErrorNamingBothFiles) {
   const std::string a = test::freshDir("dup-a"), b = test::freshDir("dup-b");
   const std::string source = std::string(TEST_PLUGIN_DIR) + "/softafford_test_feature.so";
