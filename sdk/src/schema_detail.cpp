@@ -51,6 +51,24 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
       best_distance = d;
     }
   }
+  if (!best.empty() || word.size() < 3) return best;
+  // A whole word of one compound key: "factor" for "target_factor", "modulus" for
+  // "youngs_modulus" (only if exactly one candidate has it).
+  for (const std::string& candidate : candidates) {
+    const std::string lowered_candidate = lowercase(candidate);
+    std::size_t start = 0;
+    bool has_word = false;
+    while (start <= lowered_candidate.size() && !has_word) {
+      const std::size_t end =
+          std::min(lowered_candidate.find('_', start), lowered_candidate.size());
+      has_word = end - start == lowered.size() &&
+                 lowered_candidate.compare(start, end - start, lowered) == 0;
+      start = end + 1;
+    }
+    if (!has_word || candidate.find('_') == std::string::npos) continue;
+    if (!best.empty()) return {};  // ambiguous
+    best = candidate;
+  }
   return best;
 }
 

@@ -273,7 +273,10 @@ TEST(ClosestMatch, OnlySuggestsCloseWords) {
   const std::vector<std::string> keys{"total_mass", "youngs_modulus", "dt", "size"};
   EXPECT_EQ(closestMatch("totalmass", keys), "total_mass");
   EXPECT_EQ(closestMatch("Youngs_Modulus", keys), "youngs_modulus");
-  EXPECT_EQ(closestMatch("youngs", keys), "");
+  EXPECT_EQ(closestMatch("youngs", keys), "youngs_modulus");  // a whole word of one key
+  EXPECT_EQ(closestMatch("factor", {"target", "target_factor", "line_deviation"}), "target_factor");
+  EXPECT_EQ(closestMatch("target", {"target_factor", "target_distance"}), "");  // ambiguous
+  EXPECT_EQ(closestMatch("mass", keys), "total_mass");
   EXPECT_EQ(closestMatch("sise", keys), "size");
   EXPECT_EQ(closestMatch("dx", keys), "dt");
   EXPECT_EQ(closestMatch("qq", keys), "");

@@ -11,18 +11,14 @@ foreach(file ${pipeline_files})
   set_tests_properties(configs.smoke.${name} PROPERTIES TIMEOUT 300)
 endforeach()
 
-# Pipelines with a model: `softafford check-model` passes (J vs FD <= 1e-5, VJP <= 1e-8) and
-# check.json carries the documented keys.
-foreach(file ${pipeline_files})
-  file(STRINGS "${file}" model_line REGEX "^model:")
-  if(model_line)
-    file(RELATIVE_PATH name "${PROJECT_SOURCE_DIR}/configs" "${file}")
-    string(REPLACE "/" "." name "${name}")
-    add_test(NAME configs.check_model.${name}
-             COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/check_model.sh" $<TARGET_FILE:softafford> "${file}")
-    set_tests_properties(configs.check_model.${name} PROPERTIES TIMEOUT 300)
-  endif()
-endforeach()
+# `softafford check-model` on every pipeline with a model, as configured, with its figures
+# asserted: tests/runtime/check_model_cli_test.cpp (CheckModelCli.*).
+
+# Every `softafford ...` command of README.md runs and succeeds (a wrong example fails).
+add_test(NAME readme.examples
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/readme_examples.sh" $<TARGET_FILE:softafford>
+                 "${PROJECT_SOURCE_DIR}")
+set_tests_properties(readme.examples PROPERTIES TIMEOUT 600)
 
 # PD vs FEM on the shipped liver through `check-model --against fem` (paper Fig. 6a).
 add_test(NAME configs.against_fem.liver
@@ -49,3 +45,18 @@ add_test(NAME configs.error.pd_step_preconditioner_needs_newton
                  "${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml"
                  "--set #1:1:27: error: model.step.preconditioner (pd): preconditioner applies to solver: newton only"
                  --set model.step.preconditioner=hessian)
+
+# `validate` (and `run`) check the stop criteria against the feature components: three
+# bounds for the pre-tension's three components pass, two do not.
+add_test(NAME configs.error.stop_bounds_per_feature_component
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/expect_config_error.sh" $<TARGET_FILE:softafford>
+                 "${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml"
+                 "error: stop.feature_error_below (pipeline): expected 1 or 3 bounds (one per feature component), got 2"
+                 --set "stop.feature_error_below=[1.0e-4, 1.0e-4]")
+
+# The README's override with a mistaken key gets a suggestion (keys of list elements too).
+add_test(NAME configs.error.override_in_a_list_element_suggests_the_key
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/expect_config_error.sh" $<TARGET_FILE:softafford>
+                 "${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml"
+                 "features[0].factor (distance): unknown key 'factor'; did you mean 'target_factor'?"
+                 --set "features[0].factor=1.05")
