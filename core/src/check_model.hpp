@@ -99,7 +99,7 @@ struct CheckModelReport {
 CheckModelReport checkModel(DeformationModel& model, DeformationModel& reference,
                             const CheckModelOptions& options = {});
 
-/// The report as a JSON object (see docs/performance.md for the fields).
+/// The report as a JSON object (the fields: docs/writing-plugins.md, "A deformation model").
 std::string checkModelJson(const CheckModelReport& report);
 
 }  // namespace softafford::core

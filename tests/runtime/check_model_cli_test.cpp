@@ -60,6 +60,18 @@ void expectPassedWithConvergedReference(const Checked& c, double jacobian_tolera
   }
 }
 
+/// The step mode's gap between the pipeline's own (unconverged) solve and the converged map,
+/// within a factor 2 either way of the measured `node_gap` (m) and `derivative_gap`.
+void expectStepGapNear(const Checked& c, double node_gap, double derivative_gap) {
+  ASSERT_TRUE(c.json["pipeline_vs_converged"]["step"].IsMap()) << c.cli.out;
+  const YAML::Node gap = c.json["pipeline_vs_converged"]["step"];
+  EXPECT_GT(number(gap["max_node_gap_m"]), 0.5 * node_gap);
+  EXPECT_LT(number(gap["max_node_gap_m"]), 2.0 * node_gap);
+  EXPECT_GT(number(gap["map_derivative_gap"]), 0.5 * derivative_gap);
+  EXPECT_LT(number(gap["map_derivative_gap"]), 2.0 * derivative_gap);
+  EXPECT_FALSE(c.json["pipeline_vs_converged"]["static"].IsDefined());  // Newton converges
+}
+
 // configs/paper/pretension_jt.yaml: 121 nodes, 2 contacts, step = the authors' 10
 // local/global iterations as a fixed budget. Measured: J vs FD step 1.40e-8, static 6.1e-9;
 // VJP 3.1e-9 (bounds ~7-10x above); the fixed-budget step is 1.09e-5 m from the converged one
@@ -77,13 +89,7 @@ TEST(CheckModelCli, PretensionAsConfigured) {
   const YAML::Node step = c.json["modes"]["step"];
   EXPECT_EQ(step["forward"]["iterations"].as<int>(), 10);
   EXPECT_TRUE(step["forward"]["fixed_budget"].as<bool>());
-  ASSERT_TRUE(c.json["pipeline_vs_converged"]["step"].IsMap()) << c.cli.out;
-  const YAML::Node gap = c.json["pipeline_vs_converged"]["step"];
-  EXPECT_GT(number(gap["max_node_gap_m"]), 5e-6);
-  EXPECT_LT(number(gap["max_node_gap_m"]), 2e-5);
-  EXPECT_GT(number(gap["map_derivative_gap"]), 0.07);
-  EXPECT_LT(number(gap["map_derivative_gap"]), 0.27);
-  EXPECT_FALSE(c.json["pipeline_vs_converged"]["static"].IsDefined());  // Newton converges
+  expectStepGapNear(c, 1.09e-5, 0.133);
 }
 
 // configs/liver/liver_retraction_jt.yaml: 1309 nodes, 1 contact, pd defaults for step (10
@@ -104,12 +110,7 @@ TEST(CheckModelCli, LiverAsConfigured) {
   const YAML::Node step = c.json["modes"]["step"];
   EXPECT_FALSE(step["forward"]["converged"].as<bool>());
   EXPECT_FALSE(step["forward"]["fixed_budget"].as<bool>());
-  ASSERT_TRUE(c.json["pipeline_vs_converged"]["step"].IsMap()) << c.cli.out;
-  const YAML::Node gap = c.json["pipeline_vs_converged"]["step"];
-  EXPECT_GT(number(gap["max_node_gap_m"]), 2.4e-6);
-  EXPECT_LT(number(gap["max_node_gap_m"]), 1e-5);
-  EXPECT_GT(number(gap["map_derivative_gap"]), 0.0086);
-  EXPECT_LT(number(gap["map_derivative_gap"]), 0.034);
+  expectStepGapNear(c, 4.86e-6, 0.0172);
 }
 
 // A tet mesh read from a Gmsh file with the pd defaults (tests/runtime/configs/gmsh_tets):
