@@ -1,6 +1,6 @@
 # Tests of the fem plugin: constitutive laws, published benchmarks (Cook's membrane, a
-# cantilever), Jacobians against finite differences, the PD-vs-FEM comparison core and the
-# generated liver mesh.
+# cantilever) and an exact solution (a bar in uniaxial tension), Jacobians against finite
+# differences, the PD-vs-FEM comparison core and the generated liver mesh.
 include(GoogleTest)
 add_executable(fem_material_tests material_test.cpp)
 target_link_libraries(fem_material_tests PRIVATE softafford_fem_impl GTest::gtest_main)
@@ -17,6 +17,11 @@ gtest_discover_tests(fem_jacobian_tests)
 add_executable(fem_cantilever_tests cantilever_test.cpp)
 target_link_libraries(fem_cantilever_tests PRIVATE softafford_fem_impl GTest::gtest_main)
 gtest_discover_tests(fem_cantilever_tests)
+
+# A bar in uniaxial tension (nu > 0) against its exact solution in E and nu.
+add_executable(fem_uniaxial_bar_tests uniaxial_bar_test.cpp)
+target_link_libraries(fem_uniaxial_bar_tests PRIVATE softafford_fem_impl GTest::gtest_main)
+gtest_discover_tests(fem_uniaxial_bar_tests)
 
 add_executable(fem_model_tests model_test.cpp)
 target_link_libraries(fem_model_tests PRIVATE softafford_fem_impl GTest::gtest_main)

@@ -80,25 +80,27 @@ ElasticParameters neoHookeanCook(PlaneMode plane) {
   return elastic;
 }
 
-TEST(CookMembrane, LinearPlaneStressMidEdgeWithinOnePercentOf2396) {
+TEST(CookMembrane, LinearPlaneStressMidEdgeWithinHalfAPercentOf2396) {
   const CookResult r = solveCook(64, 1.0, linearCook(PlaneMode::Stress));
   ASSERT_TRUE(r.report.converged) << r.report.message;
   std::printf(
       "linear plane stress 64x64 (8192 triangles): u_y(48,52) = %.4f (ref 23.96), "
       "u_y(48,60) = %.4f\n",
       r.mid_edge_uy, r.tip_uy);
-  EXPECT_NEAR(r.mid_edge_uy, 23.96, 0.01 * 23.96);
+  // Measured 23.903 (-0.24 %: linear triangles converge from below); bound 0.5 %.
+  EXPECT_NEAR(r.mid_edge_uy, 23.96, 0.005 * 23.96);
   // Linear triangles converge from below: the corner value on this mesh is already above
   // 23.96, so 23.96 is not the corner value of this problem.
   EXPECT_GT(r.tip_uy, 1.03 * 23.96);
 }
 
-TEST(CookMembrane, LinearPlaneStrainCornerWithinOnePercentOfCoFea) {
+TEST(CookMembrane, LinearPlaneStrainCornerWithinHalfAPercentOfCoFea) {
   const CookResult r = solveCook(128, 1.0, linearCook(PlaneMode::Strain));
   ASSERT_TRUE(r.report.converged) << r.report.message;
   const double reference = 32.27 * 70.0 / 100.0;  // CalculiX, scaled to E = 1, F = 1
   std::printf("linear plane strain 128x128: u_y(48,60) = %.4f (ref %.4f)\n", r.tip_uy, reference);
-  EXPECT_NEAR(r.tip_uy, reference, 0.01 * reference);
+  // Measured 22.517 (-0.32 %); bound 0.5 %.
+  EXPECT_NEAR(r.tip_uy, reference, 0.005 * reference);
 }
 
 TEST(CookMembrane, LinearSolveTakesOneNewtonStep) {
@@ -108,20 +110,23 @@ TEST(CookMembrane, LinearSolveTakesOneNewtonStep) {
   EXPECT_LT(r.report.residual, 1e-10);
 }
 
-TEST(CookMembrane, NeoHookeanTipWithinTwoPercentOf1433) {
+TEST(CookMembrane, NeoHookeanTipWithinPointOnePercentOf1433) {
   const CookResult r = solveCook(64, 1e-3, neoHookeanCook(PlaneMode::Stress));
   ASSERT_TRUE(r.report.converged) << r.report.message;
   std::printf(
       "neo-Hookean (deal.II energy), plane stress 64x64: u_y(48,60) = %.4f mm (ref "
       "14.33), %d iterations\n",
       1e3 * r.tip_uy, r.report.iterations);
-  EXPECT_NEAR(1e3 * r.tip_uy, 14.33, 0.02 * 14.33);
+  // Measured 14.3257 mm (-0.03 %, within the rounding of the 4-digit reference, 0.035 %);
+  // bound 0.1 %.
+  EXPECT_NEAR(1e3 * r.tip_uy, 14.33, 0.001 * 14.33);
   // True plane strain is stiffer (reported, and checked to be clearly different).
   const CookResult strain = solveCook(64, 1e-3, neoHookeanCook(PlaneMode::Strain));
   ASSERT_TRUE(strain.report.converged) << strain.report.message;
   std::printf("neo-Hookean (deal.II energy), plane strain 64x64: u_y(48,60) = %.4f mm\n",
               1e3 * strain.tip_uy);
-  EXPECT_LT(strain.tip_uy, 0.98 * r.tip_uy);
+  // Measured 13.7573 mm, 0.960 of plane stress; bound 0.97.
+  EXPECT_LT(strain.tip_uy, 0.97 * r.tip_uy);
 }
 
 TEST(CookMembrane, NewtonConvergesQuadratically) {

@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "fem_model.hpp"
 #include "fem_test_util.hpp"
 #include "softafford/config_error.hpp"
 #include "softafford/mesh_io.hpp"
+#include "softafford/testing/jacobian_check.hpp"
 
 namespace softafford::fem {
 namespace {
@@ -86,6 +88,7 @@ TEST(FemModel, BadContactsAndActionsGiveClearErrors) {
   EXPECT_THROW(model.setContacts({4, 4}), ConfigError);
   try {
     model.setContacts({0});
+    ADD_FAILURE() << "a fixed node accepted as a contact";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("fixed node"), std::string::npos) << e.what();
   }
@@ -210,9 +213,15 @@ TEST(FemModel, CompressionPastBucklingStillSolvesAndUsesAnExactJacobian) {
     max_lateral =
         std::max(max_lateral, std::abs(model.positions()(2 * i + 1) - mesh.rest(2 * i + 1)));
   EXPECT_GT(max_lateral, 0.01);  // buckled sideways (end shortening 0.01 = 5%)
-  Matrix J;
-  EXPECT_TRUE(model.jacobian(JacobianMode::Static, J).converged);
-  EXPECT_TRUE(J.allFinite());
+  // The static Jacobian at the buckled equilibrium against central differences of
+  // solveStatic(+-h e_j) from it (h = 1 um, each staying on the buckled branch): measured
+  // 1.5e-8, bound 1e-7.
+  softafford::testing::JacobianCheckOptions options;
+  options.absolute_step = 1e-6;
+  const auto result = softafford::testing::checkModelJacobian(model, Vector::Zero(4),
+                                                              JacobianMode::Static, options);
+  std::printf("buckled strip, static Jacobian vs FD: %s\n", result.describe().c_str());
+  EXPECT_LT(result.max_relative_error, 1e-7) << result.describe();
 }
 
 }  // namespace
