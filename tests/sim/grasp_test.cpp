@@ -31,8 +31,14 @@ int worldNodeOf(int model_node) {
 TEST(Grasp, MeshesAreTheAuthors) {
   ASSERT_EQ(worldMesh().nodeCount(), 441);
   ASSERT_EQ(modelMesh().nodeCount(), 121);
-  EXPECT_EQ(worldNodeOf(55), 210);
-  EXPECT_EQ(worldNodeOf(98), 356);
+  // The generator numbers both grids as setup.md says: every model node lies on the world
+  // node worldNodeOf() names, so the world nodes below (210 under model node 55, 356 under
+  // 98) are where the tools of the pre-tension task grasp.
+  for (int node = 0; node < modelMesh().nodeCount(); ++node)
+    EXPECT_LT((worldMesh().node(worldNodeOf(node)) - modelMesh().node(node)).norm(), 1e-12)
+        << "model node " << node;
+  EXPECT_LT((worldMesh().node(210) - Vector2(0.0, 0.05)).norm(), 1e-12);
+  EXPECT_LT((worldMesh().node(356) - Vector2(0.1, 0.08)).norm(), 1e-12);
 }
 
 TEST(Grasp, BoundaryOfTheSheet) {

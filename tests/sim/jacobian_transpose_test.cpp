@@ -1,13 +1,17 @@
-// jacobian_transpose on the pd model: one step of the law lowers a distance task's loss by
-// what its first-order prediction dL/da . a says, and actions respect their bound.
+// jacobian_transpose on the pd model: its loss gradient dL/da equals the one built from a
+// finite-difference Jacobian of the model's solves, one step of the law lowers a distance
+// task's loss by what the first-order prediction dL/da . a says (up to a second-order
+// remainder), and actions respect their bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "jacobian_transpose.hpp"
 #include "pd_model.hpp"
 #include "softafford/mesh_io.hpp"
 #include "softafford/node_selection.hpp"
+#include "softafford/testing/jacobian_check.hpp"
 
 namespace softafford::jacobian_transpose {
 namespace {
@@ -66,6 +70,27 @@ DistanceTask taskFor(const DeformationModel& model) {
 
 class JacobianTransposeModes : public ::testing::TestWithParam<JacobianMode> {};
 
+// The markers' Jacobian ds/da at the model's current state by central differences of
+// solveStatic(a) (Static) or step(a) (Step) from that state, h = 1 um; the model is returned
+// to the state afterwards.
+Matrix finiteDifferenceMarkerJacobian(pd::PdModel& model, JacobianMode mode) {
+  const Vector q0 = model.positions(), v0 = model.velocities();
+  auto markers_after = [&](const Vector& a) {
+    model.setState(q0, v0);
+    const SolveReport r = mode == JacobianMode::Static ? model.solveStatic(a) : model.step(a);
+    EXPECT_TRUE(r.converged) << r.message;
+    return model.markerPositions();
+  };
+  softafford::testing::JacobianCheckOptions options;
+  options.absolute_step = 1e-6;
+  const int columns = model.dimension() * model.contactCount();
+  const Matrix numeric = softafford::testing::checkJacobian(markers_after, Vector::Zero(columns),
+                                                            Matrix::Zero(4, columns), options)
+                             .numeric;
+  model.setState(q0, v0);
+  return numeric;
+}
+
 TEST_P(JacobianTransposeModes, OneStepLowersTheLossAsPredicted) {
   const JacobianMode mode = GetParam();
   auto model = authorsModel();
@@ -83,27 +108,49 @@ TEST_P(JacobianTransposeModes, OneStepLowersTheLossAsPredicted) {
   options.gain = 0.05 * in.loss / (kDt * gradient_sq);
   JacobianTransposeController controller(options);
   ASSERT_TRUE(controller.requiresModel());
-
   const double loss_before = in.loss;
   const Vector action = controller.computeAction(in);
-  const Vector& gradient = controller.lastLossGradient();
   ASSERT_EQ(action.size(), 4);
-  EXPECT_TRUE(action.isApprox(-options.gain * kDt * gradient, 1e-14));
-  const double predicted = gradient.dot(action);  // first-order change of L
+
+  // The reference gradient, independent of the controller and of the model's Jacobian code:
+  // dL/da = (ds/da)^T dL/ds with ds/da by finite differences of the model's solves and
+  // dL/ds = (kappa - kappa*) dkappa/ds of the distance task.
+  const Matrix marker_jacobian = finiteDifferenceMarkerJacobian(*model, mode);
+  const Vector dL_ds = (in.kappa(0) - in.kappa_target(0)) * in.dkappa_ds.row(0).transpose();
+  const Vector reference_gradient = marker_jacobian.transpose() * dL_ds;
+  // Measured 2.9e-8 (static) and 4.9e-8 (step) relative, the accuracy of the differences;
+  // bound 2e-7.
+  const double gradient_error =
+      (controller.lastLossGradient() - reference_gradient).norm() / reference_gradient.norm();
+  EXPECT_LT(gradient_error, 2e-7);
+  EXPECT_LT((action + options.gain * kDt * reference_gradient).norm(), 2e-7 * action.norm());
+  const double predicted = reference_gradient.dot(action);  // first-order change of L
   ASSERT_LT(predicted, 0.0);
   EXPECT_NEAR(-predicted, 0.05 * loss_before, 1e-6 * loss_before);
 
-  const SolveReport report =
-      mode == JacobianMode::Static ? model->solveStatic(action) : model->step(action);
-  ASSERT_TRUE(report.converged) << report.method << " " << report.iterations << " it, residual "
-                                << report.residual << ": " << report.message;
-  const double loss_after = task.loss(model->markerPositions());
-  const double change = loss_after - loss_before;
-  RecordProperty("action_norm_m", std::to_string(action.norm()));
-  RecordProperty("relative_prediction_error", std::to_string(std::abs(change / predicted - 1.0)));
-  EXPECT_LT(loss_after, loss_before);
-  EXPECT_NEAR(change, predicted, 0.1 * std::abs(predicted))
-      << "loss " << loss_before << " -> " << loss_after << ", predicted change " << predicted;
+  // The loss after the step, and after a step of a quarter of the action: the first-order
+  // prediction's error is the second-order remainder, so it shrinks fourfold. Measured
+  // -0.894 % (static) and -2.947 % (step), ratios 4.050 and 3.982; bounds 1.2 % / 3.5 % and
+  // 4 +- 0.1.
+  auto relative_prediction_error = [&](double scale) {
+    model->setState(model->mesh().rest, Vector::Zero(model->positions().size()));
+    const SolveReport report = mode == JacobianMode::Static ? model->solveStatic(scale * action)
+                                                            : model->step(scale * action);
+    EXPECT_TRUE(report.converged) << report.method << " " << report.iterations << " it, residual "
+                                  << report.residual << ": " << report.message;
+    const double change = task.loss(model->markerPositions()) - loss_before;
+    EXPECT_LT(change, 0.0);
+    return change / (scale * predicted) - 1.0;
+  };
+  const double error_full = relative_prediction_error(1.0);
+  const double error_quarter = relative_prediction_error(0.25);
+  std::printf(
+      "%s: |dL/da - FD| %.2e relative; prediction error %.5f (full), %.5f (quarter), ratio "
+      "%.4f\n",
+      jacobianModeName(mode), gradient_error, error_full, error_quarter,
+      error_full / error_quarter);
+  EXPECT_LT(std::abs(error_full), mode == JacobianMode::Static ? 0.012 : 0.035);
+  EXPECT_NEAR(error_full / error_quarter, 4.0, 0.1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Modes, JacobianTransposeModes,

@@ -1,7 +1,11 @@
 // MarkerStream: repeatable noise, its standard deviation, dropouts, latency and frame rate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
 
 #include "marker_stream.hpp"
 
@@ -58,28 +62,109 @@ TEST(MarkerStream, SameSeedGivesIdenticalFramesOtherSeedDiffers) {
   EXPECT_GT(differing, 200);  // of about 51 * 6 * 0.81 = 248 comparable coordinates
 }
 
+// Statistics of noise samples (rows: frames, columns: coordinates, m) against the model
+// "independent N(0, sigma^2) on every coordinate of every frame".
+struct NoiseStatistics {
+  double sigma_x = 0.0, sigma_y = 0.0;  // standard deviation per axis, m
+  double max_abs_mean = 0.0;            // largest |mean| of one coordinate, m
+  double max_cross_correlation = 0.0;   // largest |r| between two coordinates, same frame
+  double max_lag_correlation = 0.0;     // largest |r| of a coordinate with the next frame's
+  double ks_distance = 0.0;             // sup |F_n(x / sigma) - Phi(x / sigma)|, all samples
+};
+
+double correlation(const Vector& a, const Vector& b) {
+  const Vector da = a.array() - a.mean(), db = b.array() - b.mean();
+  return da.dot(db) / std::sqrt(da.squaredNorm() * db.squaredNorm());
+}
+
+NoiseStatistics noiseStatistics(const Matrix& noise, double sigma) {
+  NoiseStatistics r;
+  const Index frames = noise.rows(), coordinates = noise.cols();
+  double sum_sq[kDim] = {0.0, 0.0};
+  for (Index c = 0; c < coordinates; ++c) {
+    sum_sq[c % kDim] += noise.col(c).squaredNorm();
+    r.max_abs_mean = std::max(r.max_abs_mean, std::abs(noise.col(c).mean()));
+    for (Index other = c + 1; other < coordinates; ++other)
+      r.max_cross_correlation =
+          std::max(r.max_cross_correlation, std::abs(correlation(noise.col(c), noise.col(other))));
+    r.max_lag_correlation = std::max(
+        r.max_lag_correlation,
+        std::abs(correlation(noise.col(c).head(frames - 1), noise.col(c).tail(frames - 1))));
+  }
+  const double per_axis = static_cast<double>(frames * coordinates / kDim);
+  r.sigma_x = std::sqrt(sum_sq[0] / per_axis);
+  r.sigma_y = std::sqrt(sum_sq[1] / per_axis);
+  std::vector<double> z(noise.data(), noise.data() + noise.size());
+  for (double& x : z) x /= sigma;
+  std::sort(z.begin(), z.end());
+  const double n = static_cast<double>(z.size());
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    const double phi = 0.5 * std::erfc(-z[i] / std::sqrt(2.0));
+    r.ks_distance = std::max({r.ks_distance, std::abs((i + 1) / n - phi), std::abs(i / n - phi)});
+  }
+  return r;
+}
+
+// Bounds for 2001 frames x 3 markers x 2 axes, each 3-4 standard errors of its statistic
+// under the model: sigma per axis (6003 samples, standard error 0.9 %) within 3 %; means
+// within 4 sigma / sqrt(2001); correlations (standard error 1 / sqrt(2001) = 0.022) below
+// 0.09; the Kolmogorov-Smirnov distance of the 12006 samples below 0.018 (p = 0.001).
+// Measured (seed 7): sigma x 1.006, y 0.988; max |mean| 1.4 sigma / sqrt(N); max |r| 0.041
+// across coordinates, 0.040 frame to frame; KS distance 0.011.
+void expectIndependentGaussian(const NoiseStatistics& r, double sigma, int frames) {
+  EXPECT_NEAR(r.sigma_x, sigma, 0.03 * sigma);
+  EXPECT_NEAR(r.sigma_y, sigma, 0.03 * sigma);
+  EXPECT_LT(r.max_abs_mean, 4.0 * sigma / std::sqrt(frames));
+  EXPECT_LT(r.max_cross_correlation, 0.09);
+  EXPECT_LT(r.max_lag_correlation, 0.09);
+  EXPECT_LT(r.ks_distance, 0.018);
+}
+
 TEST(MarkerStream, NoiseStandardDeviationMatchesSigma) {
   MarkerStreamOptions options;
   options.sigma = 2e-4;
   const int frames = 2000;
   const MarkerStream stream = restStream(options, 7, frames);
   const Vector rest = restMarkers();
-  double sum = 0.0, sum_sq = 0.0;
-  int count = 0;
+  Matrix noise(frames + 1, rest.size());
   for (int k = 0; k <= frames; ++k) {
     const auto frame = stream.latest(k * 0.01);
     ASSERT_TRUE(frame);
-    for (Index i = 0; i < rest.size(); ++i) {
-      const double noise = frame->positions[i] - rest[i];
-      sum += noise;
-      sum_sq += noise * noise;
-      ++count;
+    noise.row(k) = (frame->positions - rest).transpose();
+  }
+  const NoiseStatistics r = noiseStatistics(noise, options.sigma);
+  std::printf(
+      "sigma x %.4f, y %.4f (of sigma); max |mean| %.3f sigma/sqrt(N); max |r| across "
+      "coordinates %.4f, frame to frame %.4f; KS distance %.4f\n",
+      r.sigma_x / options.sigma, r.sigma_y / options.sigma,
+      r.max_abs_mean / (options.sigma / std::sqrt(frames + 1.0)), r.max_cross_correlation,
+      r.max_lag_correlation, r.ks_distance);
+  expectIndependentGaussian(r, options.sigma, frames + 1);
+
+  // Negative controls: the same checks must reject noise that has the right sigma but is
+  // not independent (a per-frame offset shared by all coordinates, 20 % of the variance:
+  // measured max |r| 0.243) and noise that is independent but not Gaussian (uniform of the
+  // same sigma: measured KS distance 0.060).
+  std::mt19937_64 generator(11);
+  std::normal_distribution<double> normal(0.0, options.sigma);
+  std::uniform_real_distribution<double> uniform(-std::sqrt(3.0) * options.sigma,
+                                                 std::sqrt(3.0) * options.sigma);
+  Matrix shared(noise.rows(), noise.cols()), flat(noise.rows(), noise.cols());
+  for (Index k = 0; k < noise.rows(); ++k) {
+    const double offset = normal(generator);
+    for (Index c = 0; c < noise.cols(); ++c) {
+      shared(k, c) = std::sqrt(0.8) * noise(k, c) + std::sqrt(0.2) * offset;
+      flat(k, c) = uniform(generator);
     }
   }
-  const double mean = sum / count;
-  const double stddev = std::sqrt(sum_sq / count - mean * mean);
-  EXPECT_NEAR(stddev, options.sigma, 0.1 * options.sigma);
-  EXPECT_NEAR(mean, 0.0, 5.0 * options.sigma / std::sqrt(count));
+  const NoiseStatistics with_offset = noiseStatistics(shared, options.sigma);
+  EXPECT_NEAR(with_offset.sigma_x, options.sigma, 0.03 * options.sigma);
+  EXPECT_GT(with_offset.max_cross_correlation, 0.09);
+  const NoiseStatistics uniform_noise = noiseStatistics(flat, options.sigma);
+  std::printf("negative controls: shared offset max |r| %.4f, uniform KS distance %.4f\n",
+              with_offset.max_cross_correlation, uniform_noise.ks_distance);
+  EXPECT_NEAR(uniform_noise.sigma_x, options.sigma, 0.03 * options.sigma);
+  EXPECT_GT(uniform_noise.ks_distance, 0.018);
 }
 
 TEST(MarkerStream, ZeroSigmaReportsTruePositions) {
