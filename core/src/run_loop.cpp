@@ -125,7 +125,10 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
   const std::string frames_dir = (std::filesystem::path(options.out_dir) / "frames").string();
   if (frames_every > 0 && p.world) std::filesystem::create_directories(frames_dir);
 
-  std::unique_ptr<RunClock> clock = options.realtime ? makeWallClock() : makeSimulatedClock();
+  std::unique_ptr<RunClock> own_clock;
+  if (!options.clock) own_clock = options.realtime ? makeWallClock() : makeSimulatedClock();
+  RunClock* clock = options.clock ? options.clock : own_clock.get();
+  const bool clock_time = options.realtime || options.clock;
   p.controller->reset(d, l, p.markerCount());
   MarkerHold markers(p.marker_rest, d);
   Vector target, target_markers, previous_action = Vector::Zero(d * l);
@@ -154,7 +157,7 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
     if (frames_every > 0 && p.world) p.world->writeFrame(frames_dir, 0, 0.0, Vector());
     for (step = 0;; ++step) {
       if (!clock->waitForStep(step, p.dt)) ++result.deadline_overruns;
-      const double t = options.realtime ? clock->now() : step * p.dt;
+      const double t = clock_time ? clock->now() : step * p.dt;
       if (g_stop_requested.load()) {
         fault("interrupted");
         result.stop_reason = "interrupted";
@@ -297,8 +300,7 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
   result.final_loss = loss;
   result.final_kappa = kappa;
   result.target_kappa = target;
-  if (has_target_markers) {
-    const Vector& s = markers.positions();
+  auto marker_rmse = [&](const Vector& s) -> std::optional<double> {
     double sum = 0.0;
     int used = 0;
     for (int i = 0; i < p.markerCount(); ++i) {
@@ -306,7 +308,13 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
       sum += (s.segment(d * i, d) - target_markers.segment(d * i, d)).squaredNorm();
       ++used;
     }
-    if (used > 0) result.marker_rmse_m = std::sqrt(sum / used);
+    return used > 0 ? std::optional<double>(std::sqrt(sum / used)) : std::nullopt;
+  };
+  if (has_target_markers) result.marker_rmse_m = marker_rmse(markers.positions());
+  if (const auto truth = p.world ? p.world->trueMarkerPositions() : std::nullopt;
+      truth && truth->size() == p.marker_rest.size() && target.size() > 0) {
+    result.true_final_kappa = p.features.value(*truth);
+    if (has_target_markers) result.true_marker_rmse_m = marker_rmse(*truth);
   }
   for (int stage = 0; stage < kStageCount; ++stage)
     result.timing_ms.emplace_back(kStageNames[stage], timings.stats(stage));

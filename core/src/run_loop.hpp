@@ -10,9 +10,14 @@
 
 namespace softafford::core {
 
+class RunClock;
+
 struct RunOptions {
   std::string out_dir;    ///< where config.resolved.yaml, log.csv, summary.json go
   bool realtime = false;  ///< wall-clock pacing with deadline monitoring (default for the bench)
+  /// If set, paces the loop instead of the clock `realtime` selects, and gives its run time
+  /// (tests inject one to check pacing and overrun counting). Not owned.
+  RunClock* clock = nullptr;
 };
 
 /// What happened, for summary.json and the exit status.
@@ -26,6 +31,9 @@ struct RunResult {
   double final_loss = 0.0;
   Vector final_kappa, target_kappa;
   std::optional<double> marker_rmse_m;
+  /// A simulated world's true (noise-free) final markers: their features and target RMSE.
+  std::optional<Vector> true_final_kappa;
+  std::optional<double> true_marker_rmse_m;
   std::optional<double> max_strain;  ///< max over steps and elements
   std::optional<double> final_total_strain;
   std::optional<double> affordance_score;

@@ -69,6 +69,11 @@ std::string summaryJson(const Pipeline& p, const RunResult& r) {
   json.key("target_kappa");
   writeVector(json, r.target_kappa);
   json.field("marker_rmse_m", r.marker_rmse_m);
+  if (r.true_final_kappa) {  // a simulated world's true markers, without sensor noise
+    json.key("true_final_kappa");
+    writeVector(json, *r.true_final_kappa);
+    json.field("true_marker_rmse_m", r.true_marker_rmse_m);
+  }
   json.field("max_strain", r.max_strain);
   json.field("strain_measure", p.limits.strain ? strainMeasureName(p.limits.strain->measure)
                                                : strainMeasureName(StrainMeasure::AreaRatio));

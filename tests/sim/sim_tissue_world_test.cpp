@@ -95,7 +95,7 @@ TEST(SimTissueWorld, GraspedNodesMoveExactlyAsCommanded) {
   }
   EXPECT_NEAR((world->toolPositions() - (pointsOf({55, 98}) + total)).norm(), 0.0, 1e-12);
   // The tissue in between follows: the markers moved, the clamped row did not.
-  EXPECT_GT((world->trueMarkerPositions() - pointsOf({93, 105})).norm(), 1e-6);
+  EXPECT_GT((*world->trueMarkerPositions() - pointsOf({93, 105})).norm(), 1e-6);
   EXPECT_EQ(q.segment(0, 42), rest.segment(0, 42));
 }
 
@@ -103,7 +103,7 @@ TEST(SimTissueWorld, LatencyAndNoiseFreeFramesShowPastTrueStates) {
   SimTissueOptions o = options();
   o.markers.latency_frames = 2;
   auto world = pretensionWorld(o);
-  std::vector<Vector> truth{world->trueMarkerPositions()};
+  std::vector<Vector> truth{*world->trueMarkerPositions()};
   for (int k = 0; k <= 8; ++k) {
     const auto frame = world->latest(k * kDt);
     ASSERT_TRUE(frame);
@@ -112,7 +112,7 @@ TEST(SimTissueWorld, LatencyAndNoiseFreeFramesShowPastTrueStates) {
     EXPECT_NEAR((frame->positions - expected).norm(), 0.0, 1e-15) << "frame " << k;
     world->command(pull());
     world->advanceTo((k + 1) * kDt);
-    truth.push_back(world->trueMarkerPositions());
+    truth.push_back(*world->trueMarkerPositions());
   }
   EXPECT_GT((truth[8] - truth[6]).norm(), 1e-7);  // the states did differ
 }

@@ -77,8 +77,8 @@ class SimTissueWorld : public SimulatedWorld {
   const DeformationModel& model() const { return *model_; }
   /// World nodes held by each tool, in tool order.
   const std::vector<NodeList>& graspedNodes() const { return grasped_; }
-  /// True (noise-free, undelayed) marker positions now (d*e, m).
-  Vector trueMarkerPositions() const {
+  /// True (noise-free, undelayed) marker positions now (d*e, m); empty without markers.
+  std::optional<Vector> trueMarkerPositions() const override {
     return model_->markerCount() > 0 ? model_->markerPositions() : Vector();
   }
   /// Simulation time reached (s), and model steps taken so far.

@@ -27,6 +27,9 @@ class SimulatedWorld : public SensorSource, public Actuator {
     (void)measure;
     return std::nullopt;
   }
+  /// True marker positions now (d*e, m, world frame, pipeline order): without the sensor's
+  /// noise, latency or dropouts. nullopt if the world does not know them.
+  virtual std::optional<Vector> trueMarkerPositions() const { return std::nullopt; }
   /// Writes visualisation frames (VTK .vtu, plus a .pvd series index) into `directory` for
   /// control step `step` at time `t`; `marker_targets` (d*e, m) may be empty. Optional.
   virtual void writeFrame(const std::string& directory, int step, double t,
