@@ -8,6 +8,11 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "pipeline.hpp"
+#include "plugin_registry.hpp"
+#include "run_clock.hpp"
+#include "run_logger.hpp"
+#include "run_loop.hpp"
 
 namespace softafford {
 namespace {
@@ -68,9 +73,19 @@ TEST(RunLoop, ModelBasedPipelineConvergesAndWritesEveryOutput) {
   EXPECT_LT(r.summary["marker_rmse_m"].as<double>(), 1e-5);
   EXPECT_LT(r.summary["final_loss"].as<double>(), 2 * 0.5 * 4 * 1e-10);
   EXPECT_GT(r.summary["max_strain"].as<double>(), 1.0);
-  for (const char* stage : {"sense", "features", "control", "safety", "actuate", "model", "world"})
-    EXPECT_GE(r.summary["timing_ms"][stage]["p95"].as<double>(), 0.0) << stage;
+  // Per-stage statistics of one sample per step: 0 <= p50 <= p95 <= max and mean <= max.
+  for (const char* stage :
+       {"sense", "features", "control", "safety", "actuate", "model", "world", "log"}) {
+    const YAML::Node t = r.summary["timing_ms"][stage];
+    ASSERT_TRUE(t) << stage;
+    EXPECT_GE(t["p50"].as<double>(), 0.0) << stage;
+    EXPECT_LE(t["p50"].as<double>(), t["p95"].as<double>()) << stage;
+    EXPECT_LE(t["p95"].as<double>(), t["max"].as<double>()) << stage;
+    EXPECT_LE(t["mean"].as<double>(), t["max"].as<double>()) << stage;
+  }
   EXPECT_GT(r.summary["loop_rate_hz"].as<double>(), 0.0);
+  // The simulated clock never misses a deadline.
+  EXPECT_EQ(r.summary["deadline_overruns"].as<int>(), 0);
   // One log row per applied action, plus the header.
   EXPECT_EQ(test::lineCount(r.dir + "/log.csv"), steps + 1);
   const auto loss = logColumn(r.dir, "loss");
@@ -186,13 +201,97 @@ namespace {
 
 TEST(RunLoop, RealtimeClockPacesTheLoopAtDt) {
   // 20 steps at dt = 0.01 s on the wall clock take at least 0.19 s: the loop may never run
-  // faster than 1/dt (a pacing property, not a speed measurement).
+  // faster than 1/dt (a lower bound that sleep_until guarantees, not a speed measurement).
+  // That the loop waits for each step k at k dt, not slower, is RunLoopClock's test below.
   RunOutcome r = run("toy_model_based.yaml",
                      {"--realtime", "--set", "max_steps=20", "--set", "stop={loss_below: 0.0}"});
   EXPECT_EQ(r.cli.status, 1) << r.cli.err;
   EXPECT_EQ(r.summary["steps"].as<int>(), 20);
   EXPECT_LE(r.summary["loop_rate_hz"].as<double>(), 20.0 / 0.19);
-  EXPECT_GE(r.summary["deadline_overruns"].as<int>(), 0);
+}
+
+// A clock on which each control step's work takes `work` seconds of run time: waitForStep
+// first adds the previous step's work, then waits until the deadline (an overrun when it has
+// passed already). Records every wait.
+class ScriptedClock final : public core::RunClock {
+ public:
+  explicit ScriptedClock(double work) : work_(work) {}
+  double now() const override { return now_; }
+  void start() override {
+    now_ = 0.0;
+    waits.clear();
+  }
+  bool waitForStep(int step, double dt) override {
+    if (!waits.empty()) now_ += work_;
+    waits.emplace_back(step, dt);
+    if (now_ > step * dt + 1e-12) return false;
+    now_ = step * dt;
+    return true;
+  }
+  std::vector<std::pair<int, double>> waits;
+
+ private:
+  double work_;
+  double now_ = 0.0;
+};
+
+struct InProcessRun {
+  core::RunResult result;
+  std::string dir;
+};
+
+InProcessRun runWithClock(core::RunClock& clock, const std::vector<std::string>& overrides) {
+  core::RunLogger logger;
+  core::PluginRegistry registry({TEST_PLUGIN_DIR}, logger);
+  auto pipeline = core::buildPipeline(
+      core::loadPipelineConfig(config("toy_model_based.yaml"), overrides, registry), registry);
+  InProcessRun run;
+  run.dir = test::freshDir("clock");
+  core::RunOptions options;
+  options.out_dir = run.dir;
+  options.clock = &clock;
+  run.result = core::runPipeline(*pipeline, options, logger);
+  return run;
+}
+
+TEST(RunLoopClock, WaitsForStepKAtKTimesDtAndRunsOnTheClocksTime) {
+  // Work of 0.4 dt per step: every deadline is met. A loop paced at 2 dt (or skipping steps)
+  // would ask for other deadlines; one that ignored the clock would log other times.
+  ScriptedClock clock(0.004);
+  const InProcessRun run = runWithClock(clock, {"max_steps=20", "stop={loss_below: 0.0}"});
+  EXPECT_EQ(run.result.steps, 20);
+  EXPECT_EQ(run.result.deadline_overruns, 0);
+  // Steps 0..20: the last wait precedes the max_steps check.
+  ASSERT_EQ(clock.waits.size(), 21u);
+  for (int k = 0; k <= 20; ++k) {
+    EXPECT_EQ(clock.waits[k].first, k);
+    EXPECT_EQ(clock.waits[k].second, 0.01);
+  }
+  const auto t = logColumn(run.dir, "t");
+  ASSERT_EQ(t.size(), 20u);
+  for (int k = 0; k < 20; ++k) EXPECT_NEAR(t[k], 0.01 * k, 1e-12) << "step " << k;
+}
+
+TEST(RunLoopClock, CountsEachMissedDeadline) {
+  // Work of 1.5 dt per step: from step 1 on every deadline has passed when the loop asks.
+  ScriptedClock clock(0.015);
+  const InProcessRun run = runWithClock(clock, {"max_steps=20", "stop={loss_below: 0.0}"});
+  EXPECT_EQ(run.result.steps, 20);
+  ASSERT_EQ(clock.waits.size(), 21u);
+  EXPECT_EQ(run.result.deadline_overruns, 20);
+  // The loop's time is the clock's (late) time: step k runs at 1.5 k dt.
+  const auto t = logColumn(run.dir, "t");
+  ASSERT_EQ(t.size(), 20u);
+  for (int k = 0; k < 20; ++k) EXPECT_NEAR(t[k], 0.015 * k, 1e-12) << "step " << k;
+}
+
+TEST(RunLoopClock, WallClockSleepsUntilTheDeadlineAndReportsAPassedOne) {
+  // Lower bounds only (sleep_until never returns early); no upper bound on a shared machine.
+  auto clock = core::makeWallClock();
+  clock->start();
+  EXPECT_TRUE(clock->waitForStep(5, 0.002));
+  EXPECT_GE(clock->now(), 0.01);
+  EXPECT_FALSE(clock->waitForStep(2, 0.002));  // 4 ms, long past
 }
 
 }  // namespace
