@@ -24,18 +24,41 @@ foreach(file ${pipeline_files})
   endif()
 endforeach()
 
-# PD vs FEM on the shipped liver through `check-model --against fem` (paper Fig. 6a).
+# PD vs FEM on the shipped liver through `check-model --against fem` (paper Fig. 6a), the
+# bounds near the measured agreement (tests/fem/pd_comparison_test.cpp has both FEM laws):
+# - the tool node pushed by [0.025, 0, 0] m, no gravity: measured nmse_mean 3.8e-4, nmse_max
+#   9.2e-3 (bounds 1e-3, 2.5e-2). E cancels in this case (a PD with E x10 gives the same);
+# - gravity (0.1 m/s^2, a 1.5 mm sag) with the tool node held: E and density matter; measured
+#   nmse_mean 9.8e-6, nmse_max 5.2e-5 (bounds 3e-5, 1.5e-4);
+# - negative control: the same with PD's strain weight x10 (a PD-only key the fem reference
+#   does not copy) must be far above the bound (measured 0.77).
+set(liver_config "${PROJECT_SOURCE_DIR}/configs/liver/liver_retraction_jt.yaml")
+set(liver_gravity --displacement 0,0,0 --set "model.gravity=[0.0, 0.0, -0.1]")
 add_test(NAME configs.against_fem.liver
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/against_fem.sh" $<TARGET_FILE:softafford>
-                 "${PROJECT_SOURCE_DIR}/configs/liver/liver_retraction_jt.yaml" 5e-3)
-set_tests_properties(configs.against_fem.liver PROPERTIES TIMEOUT 600)
+                 "${liver_config}" below 1e-3 2.5e-2)
+add_test(NAME configs.against_fem.liver_gravity
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/against_fem.sh" $<TARGET_FILE:softafford>
+                 "${liver_config}" below 3e-5 1.5e-4 ${liver_gravity})
+add_test(NAME configs.against_fem.liver_gravity_stiff_pd_fails
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/against_fem.sh" $<TARGET_FILE:softafford>
+                 "${liver_config}" above 3e-5 1.5e-4 ${liver_gravity}
+                 --set "model.strain.stiffness=23077.0")
+set_tests_properties(configs.against_fem.liver configs.against_fem.liver_gravity
+                     configs.against_fem.liver_gravity_stiff_pd_fails PROPERTIES TIMEOUT 600)
 
-# The liver retraction reaches its target: control point within 0.5 mm per coordinate
-# (stop criterion), so its RMSE is below 0.87 mm; measured 0.08 mm in 147 steps.
-add_test(NAME configs.run.liver_retraction
-         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/full_run.sh" $<TARGET_FILE:softafford>
-                 "${PROJECT_SOURCE_DIR}/configs/liver/liver_retraction_jt.yaml" 8.7e-4)
-set_tests_properties(configs.run.liver_retraction PROPERTIES TIMEOUT 600)
+# Full runs of the shipped pipelines with their outcome figures asserted (steps, the plant's
+# true final features or marker RMSE, max strain; pipeline_outcome_test.cpp).
+include(GoogleTest)
+add_executable(pipeline_outcome_test pipeline_outcome_test.cpp
+               "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
+target_include_directories(pipeline_outcome_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
+target_link_libraries(pipeline_outcome_test PRIVATE GTest::gtest_main yaml-cpp)
+target_compile_definitions(pipeline_outcome_test PRIVATE
+                           SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
+                           PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_dependencies(pipeline_outcome_test softafford)
+gtest_discover_tests(pipeline_outcome_test TEST_PREFIX "configs.run." PROPERTIES TIMEOUT 600)
 
 # VTK frames of a simulated run: frame 0 (before any action) and one per step.
 add_test(NAME configs.frames.pretension

@@ -33,9 +33,11 @@ target_link_libraries(fem_model_comparison_tests PRIVATE softafford_fem_impl sof
                       softafford_test_support GTest::gtest_main)
 gtest_discover_tests(fem_model_comparison_tests)
 
-# The generated liver mesh: the committed file must be what the script makes, and usable.
+# The generated liver meshes: the committed files must be what the script makes, and usable.
 add_test(NAME fem_liver_mesh_is_reproducible
          COMMAND sh -c "python3 '${PROJECT_SOURCE_DIR}/scripts/make-liver-mesh' --output '${CMAKE_CURRENT_BINARY_DIR}/liver.msh' && cmp '${CMAKE_CURRENT_BINARY_DIR}/liver.msh' '${PROJECT_SOURCE_DIR}/configs/meshes/liver.msh'")
+add_test(NAME fem_liver_fine_mesh_is_reproducible
+         COMMAND sh -c "python3 '${PROJECT_SOURCE_DIR}/scripts/make-liver-mesh' --cells 16 10 12 --output '${CMAKE_CURRENT_BINARY_DIR}/liver_fine.msh' && cmp '${CMAKE_CURRENT_BINARY_DIR}/liver_fine.msh' '${PROJECT_SOURCE_DIR}/configs/meshes/liver_fine.msh'")
 add_executable(fem_liver_mesh_tests liver_mesh_test.cpp)
 target_link_libraries(fem_liver_mesh_tests PRIVATE softafford_fem_impl GTest::gtest_main)
 target_compile_definitions(fem_liver_mesh_tests PRIVATE

@@ -1,4 +1,5 @@
-// The project's liver-like mesh (configs/meshes/liver.msh, made by scripts/make-liver-mesh):
+// The project's liver-like meshes (configs/meshes/liver.msh and the plant's liver_fine.msh,
+// made by scripts/make-liver-mesh):
 // readable by the SDK's Gmsh reader (which rejects inverted and degenerate tets), the
 // paper's bounding box, and a quasi-static fem solve of the Fig. 6a set-up on it (base
 // fixed, one surface node displaced by [0.025, 0, 0] m) with its Jacobian checked.
@@ -35,6 +36,25 @@ TEST(LiverMesh, IsAValidTetMeshWithThePapersBoundingBox) {
   EXPECT_GT(smallest, 0.0);
   EXPECT_NEAR(volume, 0.00815, 0.0001);  // m^3, half of the bounding box
   EXPECT_GE(testing::liverBase(mesh).size(), 50u);
+}
+
+TEST(LiverMesh, ThePlantsFinerMeshHoldsEveryNodeOfTheModelMesh) {
+  // configs/meshes/liver_fine.msh (--cells 16 10 12), the liver pipeline's plant: the same
+  // shape with twice the layers in z, so the model's contact and marker nodes are plant nodes
+  // (a surface node of the model could otherwise lie outside the plant's surface).
+  const Mesh coarse = testing::loadLiver();
+  const Mesh fine = readGmsh(std::string(SOFTAFFORD_SOURCE_DIR) + "/configs/meshes/liver_fine.msh");
+  EXPECT_EQ(fine.nodeCount(), 2431);
+  EXPECT_EQ(fine.elementCount(), 11520);
+  double worst = 0.0;
+  for (int i = 0; i < coarse.nodeCount(); ++i) {
+    double nearest = 1e9;
+    for (int j = 0; j < fine.nodeCount(); ++j)
+      nearest = std::min(nearest, (fine.node(j) - coarse.node(i)).norm());
+    worst = std::max(worst, nearest);
+  }
+  EXPECT_LT(worst, 1e-9);  // m; coordinates are written with 6 decimals by the same formula
+  EXPECT_EQ(testing::liverBase(fine).size(), testing::liverBase(coarse).size());
 }
 
 TEST(LiverMesh, PushedSurfaceNodeSolvesAndItsStaticJacobianMatchesDifferences) {

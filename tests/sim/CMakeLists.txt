@@ -24,11 +24,4 @@ target_link_libraries(sim_jacobian_transpose_test PRIVATE softafford_jacobian_tr
                       softafford_pd_impl GTest::gtest_main)
 gtest_discover_tests(sim_jacobian_transpose_test TEST_PREFIX "sim.")
 
-# The pre-tension pipeline converges (exit status 0: distance within 0.1 mm of its target,
-# both markers within 0.1 mm of their line). About 600 control steps.
-if(TARGET softafford)
-  add_test(NAME sim_config_pretension_jt
-           COMMAND softafford run ${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/pretension_jt_run)
-  set_tests_properties(sim_config_pretension_jt PROPERTIES TIMEOUT 600)
-endif()
+# The pre-tension pipeline's full run: tests/configs/pipeline_outcome_test.cpp.
