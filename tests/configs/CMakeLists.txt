@@ -58,7 +58,9 @@ target_compile_definitions(pipeline_outcome_test PRIVATE
                            SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
                            PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(pipeline_outcome_test softafford)
-gtest_discover_tests(pipeline_outcome_test TEST_PREFIX "configs.run." PROPERTIES TIMEOUT 600)
+# The liver run takes about 100 s alone on this 2-core host, 290 s beside the rest of the
+# suite (its plant solves 2431 nodes to equilibrium each step); the sanitizer build is slower.
+gtest_discover_tests(pipeline_outcome_test TEST_PREFIX "configs.run." PROPERTIES TIMEOUT 900)
 
 # VTK frames of a simulated run: frame 0 (before any action) and one per step.
 add_test(NAME configs.frames.pretension

@@ -21,7 +21,7 @@ struct Outcome {
 Outcome runToTheEnd(const std::string& config) {
   Outcome r;
   const std::string dir = test::freshDir("outcome");
-  r.cli = test::runCli({"run", std::string(PROJECT_CONFIG_DIR) + "/" + config, "--out", dir}, 600);
+  r.cli = test::runCli({"run", std::string(PROJECT_CONFIG_DIR) + "/" + config, "--out", dir}, 900);
   r.summary = test::readJson(dir + "/summary.json");
   std::printf("%s\n", r.cli.out.c_str());
   return r;
