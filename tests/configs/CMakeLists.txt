@@ -1,6 +1,6 @@
-# Every pipeline under configs/ validates, and runs 20 steps without a configuration error
-# or a runtime fault (exit status 0 or 1). Full runs of the paper's pipelines, with their
-# accuracy asserted, live with the plugins' tests.
+# Every pipeline under configs/ validates, and runs up to 20 steps without a configuration
+# error or a runtime fault, its summary agreeing with its exit status (smoke_run.sh). Full
+# runs with their outcome figures asserted: pipeline_outcome_test.cpp (configs.run.*).
 file(GLOB_RECURSE pipeline_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/configs/*.yaml")
 foreach(file ${pipeline_files})
   file(RELATIVE_PATH name "${PROJECT_SOURCE_DIR}/configs" "${file}")
