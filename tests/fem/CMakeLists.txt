@@ -1,6 +1,6 @@
 # Tests of the fem plugin: constitutive laws, published benchmarks (Cook's membrane, a
-# cantilever), Jacobians against finite differences, the PD-vs-FEM comparison core and the
-# generated liver mesh.
+# cantilever) and an exact solution (a bar in uniaxial tension), Jacobians against finite
+# differences, the PD-vs-FEM comparison core and the generated liver mesh.
 include(GoogleTest)
 add_executable(fem_material_tests material_test.cpp)
 target_link_libraries(fem_material_tests PRIVATE softafford_fem_impl GTest::gtest_main)
@@ -18,6 +18,11 @@ add_executable(fem_cantilever_tests cantilever_test.cpp)
 target_link_libraries(fem_cantilever_tests PRIVATE softafford_fem_impl GTest::gtest_main)
 gtest_discover_tests(fem_cantilever_tests)
 
+# A bar in uniaxial tension (nu > 0) against its exact solution in E and nu.
+add_executable(fem_uniaxial_bar_tests uniaxial_bar_test.cpp)
+target_link_libraries(fem_uniaxial_bar_tests PRIVATE softafford_fem_impl GTest::gtest_main)
+gtest_discover_tests(fem_uniaxial_bar_tests)
+
 add_executable(fem_model_tests model_test.cpp)
 target_link_libraries(fem_model_tests PRIVATE softafford_fem_impl GTest::gtest_main)
 gtest_discover_tests(fem_model_tests)
@@ -28,9 +33,11 @@ target_link_libraries(fem_model_comparison_tests PRIVATE softafford_fem_impl sof
                       softafford_test_support GTest::gtest_main)
 gtest_discover_tests(fem_model_comparison_tests)
 
-# The generated liver mesh: the committed file must be what the script makes, and usable.
+# The generated liver meshes: the committed files must be what the script makes, and usable.
 add_test(NAME fem_liver_mesh_is_reproducible
          COMMAND sh -c "python3 '${PROJECT_SOURCE_DIR}/scripts/make-liver-mesh' --output '${CMAKE_CURRENT_BINARY_DIR}/liver.msh' && cmp '${CMAKE_CURRENT_BINARY_DIR}/liver.msh' '${PROJECT_SOURCE_DIR}/configs/meshes/liver.msh'")
+add_test(NAME fem_liver_fine_mesh_is_reproducible
+         COMMAND sh -c "python3 '${PROJECT_SOURCE_DIR}/scripts/make-liver-mesh' --cells 16 10 12 --output '${CMAKE_CURRENT_BINARY_DIR}/liver_fine.msh' && cmp '${CMAKE_CURRENT_BINARY_DIR}/liver_fine.msh' '${PROJECT_SOURCE_DIR}/configs/meshes/liver_fine.msh'")
 add_executable(fem_liver_mesh_tests liver_mesh_test.cpp)
 target_link_libraries(fem_liver_mesh_tests PRIVATE softafford_fem_impl GTest::gtest_main)
 target_compile_definitions(fem_liver_mesh_tests PRIVATE
