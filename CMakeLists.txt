@@ -40,6 +40,17 @@ if(SOFTAFFORD_SANITIZE)
   add_compile_options(-Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer builds of tests/fuzz (clang only; scripts/fuzz configures them): every library is
+# instrumented for coverage, the fuzz targets link libFuzzer's main.
+option(SOFTAFFORD_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
+if(SOFTAFFORD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SOFTAFFORD_FUZZ needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -18,8 +18,12 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
+# FUZZ_SECONDS per fuzz target (scripts/fuzz: a clang + libFuzzer build of tests/fuzz, about
+# 1.5 min to build and 3 x FUZZ_SECONDS to run); FUZZ_SECONDS=0 skips it.
+FUZZ_SECONDS ?= 25
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 600
+	@if [ "$(FUZZ_SECONDS)" != 0 ]; then ./scripts/fuzz $(FUZZ_SECONDS); fi
 
 # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (preset `asan`). Not
 # part of `make test`: a second full build does not fit CI's 30-minute budget on 2 cores.
@@ -37,4 +41,4 @@ format:
 	find sdk core plugins tests examples bench -name '*.[ch]pp' | xargs clang-format -i
 
 clean:
-	rm -rf build build-asan build-debug runs
+	rm -rf build build-asan build-debug build-fuzz runs

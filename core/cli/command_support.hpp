@@ -21,9 +21,16 @@ int guarded(const char* help, Body&& body) {
     std::fprintf(stderr, "softafford: %s\n\n%s", e.what(), help);
     return 2;
   } catch (const ConfigError& e) {
-    for (const auto& d : e.diagnostics()) std::fprintf(stderr, "%s\n", d.str().c_str());
-    std::fprintf(stderr, "softafford: %zu configuration error%s\n", e.diagnostics().size(),
-                 e.diagnostics().size() == 1 ? "" : "s");
+    // Like a compiler, stop listing after the first screenfuls (a file of 100,000 bad keys).
+    constexpr std::size_t kMaxListed = 200;
+    const auto& diagnostics = e.diagnostics();
+    for (std::size_t i = 0; i < diagnostics.size() && i < kMaxListed; ++i)
+      std::fprintf(stderr, "%s\n", diagnostics[i].str().c_str());
+    std::fprintf(stderr, "softafford: %zu configuration error%s", diagnostics.size(),
+                 diagnostics.size() == 1 ? "" : "s");
+    if (diagnostics.size() > kMaxListed)
+      std::fprintf(stderr, " (the first %zu listed)", kMaxListed);
+    std::fprintf(stderr, "\n");
     return 2;
   } catch (const core::PluginLoadError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

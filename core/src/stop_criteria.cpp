@@ -8,12 +8,14 @@ StopCriteria::StopCriteria(const Value& stop, int feature_size) {
   if (stop.has("feature_error_below")) {
     Vector bounds = stop.getVector("feature_error_below");
     if (bounds.size() == 1) bounds = Vector::Constant(feature_size, bounds[0]);
-    if (bounds.size() != feature_size)
-      throw stop.errorAt("feature_error_below",
-                         "expected 1 or " + std::to_string(feature_size) +
-                             " bounds (one per feature component), got " +
-                             std::to_string(bounds.size()),
+    if (bounds.size() != feature_size) {
+      const std::string expected =
+          feature_size == 1 ? "expected 1 bound (the feature has 1 component)"
+                            : "expected 1 bound (for every component) or " +
+                                  std::to_string(feature_size) + " (one per feature component)";
+      throw stop.errorAt("feature_error_below", expected + ", got " + std::to_string(bounds.size()),
                          "pipeline");
+    }
     feature_error_below_ = bounds;
   }
   hold_steps_ = static_cast<int>(stop.getInt("hold_steps"));

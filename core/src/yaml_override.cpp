@@ -1,11 +1,12 @@
 // `--set a.b[2].c=VALUE` overrides applied to a parsed configuration.
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
-#include <yaml-cpp/parser.h>
 
 #include <cctype>
 #include <sstream>
+#include <unordered_set>
 
+#include "yaml_document.hpp"
 #include "yaml_syntax_only.hpp"
 #include "yaml_value.hpp"
 
@@ -29,7 +30,8 @@ std::vector<Segment> parseKeyPath(const std::string& path, const SourceLocation&
   auto fail = [&](std::size_t offset, const std::string& message) {
     SourceLocation where = origin;
     where.column = static_cast<int>(offset) + 1;
-    return ConfigError(Diagnostic{where, "", "", message + " in --set '" + assignment + "'"});
+    return ConfigError(
+        Diagnostic{where, "", "", message + " in --set '" + abbreviate(assignment) + "'"});
   };
   std::vector<Segment> segments;
   std::size_t i = 0;
@@ -41,14 +43,15 @@ std::vector<Segment> parseKeyPath(const std::string& path, const SourceLocation&
       const std::string digits = path.substr(i + 1, close - i - 1);
       if (digits.empty() || digits.size() > 9 ||
           digits.find_first_not_of("0123456789") != std::string::npos)
-        throw fail(i + 1, "expected a list index (0, 1, 2, ...), got '" + digits + "'");
+        throw fail(i + 1, "expected a list index (0, 1, 2, ...), got '" + abbreviate(digits) + "'");
       segments.push_back({true, {}, std::stoul(digits), static_cast<int>(i) + 2});
       i = close + 1;
     } else {
       if (!segments.empty()) {
         if (path[i] != '.')
           throw fail(i, std::string("expected '.' or '[' after '") +
-                            (segments.back().is_index ? "]" : segments.back().key) + "'");
+                            (segments.back().is_index ? "]" : abbreviate(segments.back().key)) +
+                            "'");
         ++i;
       }
       const std::size_t start = i;
@@ -63,6 +66,14 @@ std::vector<Segment> parseKeyPath(const std::string& path, const SourceLocation&
     }
   }
   return segments;
+}
+
+/// Offset of `mark` in a --set value: its column on the first line; on a later line (a value
+/// with line breaks) its offset in the text, so that the column still counts characters of
+/// the argument.
+int offset(const YAML::Mark& mark) {
+  if (mark.is_null()) return 0;
+  return mark.line == 0 ? mark.column : mark.pos;
 }
 
 /// Collects the one value of a YAML flow text, locating each part at the assignment's column.
@@ -82,7 +93,7 @@ class FlowValueBuilder : public YAML::EventHandler {
                 const std::string& text) override {
     if (expectingKey()) {
       keys_.push_back({text, at(mark)});
-      stack_.back().second = "key";
+      stack_.back().have_key = true;
       return;
     }
     add(tag == "!" || tag == "tag:yaml.org,2002:str" ? Value::string(text, at(mark))
@@ -102,19 +113,20 @@ class FlowValueBuilder : public YAML::EventHandler {
  private:
   SourceLocation at(const YAML::Mark& mark) const {
     SourceLocation where = origin_;
-    where.column = value_column_ + (mark.is_null() ? 0 : mark.column);
+    where.column = value_column_ + offset(mark);
     return where;
   }
   bool expectingKey() const {
-    return !stack_.empty() && stack_.back().first.isMap() && stack_.back().second.empty();
+    return !stack_.empty() && stack_.back().container.isMap() && !stack_.back().have_key;
   }
   void open(Value container, const YAML::Mark& mark) {
     if (expectingKey())
       throw ConfigError(Diagnostic{at(mark), "", "", "a list or map cannot be used as a key"});
-    stack_.emplace_back(std::move(container), "");
+    if (stack_.size() >= kMaxYamlNesting) throw YamlNestingTooDeep(mark);
+    stack_.push_back(Level{std::move(container), false, {}});
   }
   void close() {
-    Value done = std::move(stack_.back().first);
+    Value done = std::move(stack_.back().container);
     stack_.pop_back();
     add(std::move(done));
   }
@@ -123,62 +135,71 @@ class FlowValueBuilder : public YAML::EventHandler {
       values_.push_back(std::move(v));
       return;
     }
-    auto& [parent, state] = stack_.back();
-    if (parent.isList()) {
-      parent.asList().push_back(std::move(v));
+    Level& parent = stack_.back();
+    if (parent.container.isList()) {
+      parent.container.asList().push_back(std::move(v));
       return;
     }
-    if (state.empty())
+    if (!parent.have_key)
       throw ConfigError(Diagnostic{v.location(), "", "", "empty key in --set value"});
     auto [key, key_location] = std::move(keys_.back());
     keys_.pop_back();
-    if (parent.find(key) != nullptr)
-      throw ConfigError(Diagnostic{key_location, "", "", "duplicate key '" + key + "'"});
+    if (!parent.keys.insert(key).second)
+      throw ConfigError(
+          Diagnostic{key_location, "", "", "duplicate key '" + abbreviate(key) + "'"});
     v.setKeyLocation(key_location);
-    parent.asMap().emplace_back(std::move(key), std::move(v));
-    state.clear();
+    parent.container.asMap().emplace_back(std::move(key), std::move(v));
+    parent.have_key = false;
   }
+
+  /// An open list or map.
+  struct Level {
+    Value container;
+    bool have_key = false;                 // a map whose next key is read
+    std::unordered_set<std::string> keys;  // a map's keys so far (duplicates in O(1))
+  };
 
   SourceLocation origin_;
   int value_column_;
-  std::vector<std::pair<Value, std::string>> stack_;  // container, "key" once its key is read
+  std::vector<Level> stack_;
   std::vector<std::pair<std::string, SourceLocation>> keys_;
   std::vector<Value> values_;
 };
 
-ConfigError flowSyntaxError(const YAML::Exception& e, const SourceLocation& origin,
-                            int value_column, const std::string& assignment) {
+ConfigError flowSyntaxError(const YAML::Exception& e, const std::string& text,
+                            const SourceLocation& origin, int value_column,
+                            const std::string& assignment) {
+  std::string message = yamlErrorMessage(e, text);
+  const std::string syntax = "invalid YAML: ";
+  message =
+      message.rfind(syntax, 0) == 0 ? " as YAML: " + message.substr(syntax.size()) : ": " + message;
   SourceLocation where = origin;
-  where.column = value_column + (e.mark.is_null() ? 0 : e.mark.column);
+  where.column = value_column + offset(e.mark);
   return ConfigError(Diagnostic{
-      where, "", "", "cannot parse the value of --set '" + assignment + "' as YAML: " + e.msg});
-}
-
-/// Runs yaml-cpp over `text` into `handler`; at most one document.
-void parseInto(const std::string& text, YAML::EventHandler& handler) {
-  std::istringstream stream(text);
-  YAML::Parser parser(stream);
-  int documents = 0;
-  while (parser.HandleNextDocument(handler)) {
-    if (++documents > 1) throw YAML::ParserException(YAML::Mark(), "more than one document");
-  }
+      where, "", "", "cannot parse the value of --set '" + abbreviate(assignment) + "'" + message});
 }
 
 Value parseFlowValue(const std::string& text, const SourceLocation& origin, int value_column,
                      const std::string& assignment) {
   FlowValueBuilder builder(origin, value_column);
   try {
-    parseInto(text, builder);
+    parseOneDocument(text, builder);
   } catch (const YAML::Exception& e) {
-    throw flowSyntaxError(e, origin, value_column, assignment);
+    YamlSyntaxOnly check;  // a syntax error before the builder's complaint comes first
+    try {
+      parseOneDocument(text, check);
+    } catch (const YAML::Exception& syntax) {
+      throw flowSyntaxError(syntax, text, origin, value_column, assignment);
+    }
+    throw flowSyntaxError(e, text, origin, value_column, assignment);
   } catch (const ConfigError&) {
     // yaml-cpp may emit odd events before it notices a syntax error (an unclosed '['), and
     // the builder may reject those first: report the syntax error if there is one.
     YamlSyntaxOnly check;
     try {
-      parseInto(text, check);
+      parseOneDocument(text, check);
     } catch (const YAML::Exception& e) {
-      throw flowSyntaxError(e, origin, value_column, assignment);
+      throw flowSyntaxError(e, text, origin, value_column, assignment);
     }
     throw;
   }
@@ -191,9 +212,9 @@ void applyOverride(Value& root, const std::string& assignment, int index) {
   const SourceLocation origin{"--set #" + std::to_string(index), 1, 1};
   const std::size_t equals = assignment.find('=');
   if (equals == std::string::npos)
-    throw ConfigError(
-        Diagnostic{origin, "", "",
-                   "expected KEY=VALUE (e.g. model.youngs_modulus=2e4), got '" + assignment + "'"});
+    throw ConfigError(Diagnostic{origin, "", "",
+                                 "expected KEY=VALUE (e.g. model.youngs_modulus=2e4), got '" +
+                                     abbreviate(assignment) + "'"});
   const std::vector<Segment> segments =
       parseKeyPath(assignment.substr(0, equals), origin, assignment);
   const int value_column = static_cast<int>(equals) + 2;

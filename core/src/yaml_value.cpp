@@ -1,11 +1,13 @@
 // Parsing YAML into Value trees: text checks, yaml-cpp events -> Value, plain-scalar typing.
 #include "yaml_value.hpp"
+
+#include "yaml_document.hpp"
 #include "yaml_syntax_only.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
-#include <yaml-cpp/parser.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -17,6 +19,8 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace softafford::core {
 namespace {
@@ -140,7 +144,7 @@ Value resolvePlainScalar(const std::string& text, const SourceLocation& loc) {
     const char* begin = text.data() + (text[0] == '+' ? 1 : 0);
     const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), i);
     if (ec != std::errc() || end != text.data() + text.size())
-      throw errorAt(loc, "integer " + text + " does not fit in 64 bits");
+      throw errorAt(loc, "integer " + abbreviate(text) + " does not fit in 64 bits");
     return Value::integer(i, loc);
   }
   const std::string body = text.substr(sign);
@@ -153,7 +157,7 @@ Value resolvePlainScalar(const std::string& text, const SourceLocation& loc) {
     errno = 0;
     const double x = std::strtod(text.c_str(), nullptr);
     if (errno == ERANGE && std::isinf(x))
-      throw errorAt(loc, "real number " + text + " is out of range");
+      throw errorAt(loc, "real number " + abbreviate(text) + " is out of range");
     return Value::real(x, loc);
   }
   return Value::string(text, loc);
@@ -161,19 +165,21 @@ Value resolvePlainScalar(const std::string& text, const SourceLocation& loc) {
 
 namespace {
 
-/// Builds a Value tree from yaml-cpp parser events.
+/// The key `<<` of YAML 1.1 merge keys (plain, not quoted).
+constexpr const char* kMergeKey = "<<";
+/// Frame::keys's entry index for the merge key, which has no entry of its own.
+constexpr std::size_t kMergeEntry = static_cast<std::size_t>(-1);
+
+/// Builds a Value tree from yaml-cpp parser events (one document), resolving aliases and
+/// YAML 1.1 merge keys.
 class ValueBuilder : public YAML::EventHandler {
  public:
-  explicit ValueBuilder(std::string source) : source_(std::move(source)) {}
+  ValueBuilder(std::string source, const std::string& text)
+      : source_(std::move(source)), text_(text) {}
 
   std::optional<Value>& root() { return root_; }
 
-  void OnDocumentStart(const YAML::Mark& mark) override {
-    if (++documents_ > 1)
-      throw errorAt(loc(mark),
-                    "a second YAML document starts here; a configuration file holds exactly one "
-                    "(remove the '---' separator or split the file)");
-  }
+  void OnDocumentStart(const YAML::Mark&) override {}
   void OnDocumentEnd() override {}
 
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
@@ -188,7 +194,9 @@ class ValueBuilder : public YAML::EventHandler {
 
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     const auto found = anchors_.find(anchor);
-    if (found == anchors_.end()) throw errorAt(loc(mark), "unknown alias");
+    if (found == anchors_.end())
+      throw errorAt(loc(mark),
+                    undefinedAliasMessage(text_, static_cast<std::size_t>(std::max(mark.pos, 0))));
     aliased_ += found->second.second;
     if (aliased_ > kMaxAliasedValues)
       throw errorAt(loc(mark), "aliases expand to more than " + std::to_string(kMaxAliasedValues) +
@@ -196,7 +204,7 @@ class ValueBuilder : public YAML::EventHandler {
     Value copy = found->second.first;
     if (expectingKey()) {
       if (!copy.isString()) throw errorAt(loc(mark), "an alias used as a key must be a string");
-      setKey(copy.asString(), loc(mark));
+      setKey(copy.asString(), loc(mark), false);
       return;
     }
     copy.setLocation(loc(mark));
@@ -207,7 +215,7 @@ class ValueBuilder : public YAML::EventHandler {
                 const std::string& text) override {
     if (expectingKey()) {
       if (anchor != YAML::NullAnchor) anchors_[anchor] = {Value::string(text, loc(mark)), 1};
-      setKey(text, loc(mark));
+      setKey(text, loc(mark), tag == "?" && text == kMergeKey);
       return;
     }
     Value v;
@@ -234,13 +242,22 @@ class ValueBuilder : public YAML::EventHandler {
   void OnMapEnd() override { close(); }
 
  private:
+  /// A `<<` entry of a map: the maps to merge (earlier ones win), and where the entry was.
+  struct Merge {
+    std::size_t position = 0;  // index in the map's entries
+    std::vector<Value> sources;
+  };
   struct Frame {
     Value value;
     YAML::anchor_t anchor = YAML::NullAnchor;
     std::size_t count_at_start = 0;
     bool have_key = false;
+    bool merge_key = false;  // the pending key is `<<`
     std::string key_text;
     SourceLocation key;
+    std::unordered_map<std::string, std::size_t> keys;  // written key -> its entry (O(1) lookup)
+    SourceLocation merge_at;                            // where `<<` was written
+    std::optional<Merge> merge;
   };
 
   SourceLocation loc(const YAML::Mark& mark) const {
@@ -252,14 +269,22 @@ class ValueBuilder : public YAML::EventHandler {
     return !stack_.empty() && stack_.back().value.isMap() && !stack_.back().have_key;
   }
 
-  void setKey(const std::string& key, const SourceLocation& where) {
+  void setKey(const std::string& key, const SourceLocation& where, bool merge) {
     Frame& frame = stack_.back();
-    for (const auto& [existing, child] : frame.value.asMap()) {
-      if (existing == key)
-        throw errorAt(where, "duplicate key '" + key + "' (first given at " +
-                                 child.keyLocation().str() + ")");
+    // Entries are stored as their values complete; `<<` has none (kMergeEntry).
+    const auto [existing, inserted] =
+        frame.keys.emplace(key, merge ? kMergeEntry : frame.value.asMap().size());
+    if (!inserted) {
+      const SourceLocation& first =
+          existing->second == kMergeEntry
+              ? frame.merge_at
+              : frame.value.asMap()[existing->second].second.keyLocation();
+      throw errorAt(where,
+                    "duplicate key '" + abbreviate(key) + "' (first given at " + first.str() + ")");
     }
+    if (merge) frame.merge_at = where;
     frame.have_key = true;
+    frame.merge_key = merge;
     frame.key_text = key;
     frame.key = where;
   }
@@ -267,14 +292,61 @@ class ValueBuilder : public YAML::EventHandler {
   void open(Value container, const YAML::Mark& mark, YAML::anchor_t anchor) {
     if (expectingKey())
       throw errorAt(loc(mark), "a list or map cannot be used as a key; keys must be plain names");
-    stack_.push_back(Frame{std::move(container), anchor, count_, false, {}, {}});
+    if (stack_.size() >= kMaxYamlNesting) throw YamlNestingTooDeep(mark);
+    Frame frame;
+    frame.value = std::move(container);
+    frame.anchor = anchor;
+    frame.count_at_start = count_;
+    stack_.push_back(std::move(frame));
   }
 
   void close() {
     Frame frame = std::move(stack_.back());
     stack_.pop_back();
+    if (frame.merge) applyMerge(frame);
     // The children are counted already; the container itself adds one.
     complete(std::move(frame.value), frame.anchor, count_ - frame.count_at_start + 1, 1);
+  }
+
+  /// Records the value of a `<<` key: a map, or a list of maps.
+  void recordMerge(Frame& frame, Value v) {
+    Merge merge;
+    merge.position = frame.value.asMap().size();
+    const std::string expected =
+        "a merge key '<<' takes a map (usually an alias such as *defaults) or a list of maps, got ";
+    if (v.isMap()) {
+      merge.sources.push_back(std::move(v));
+    } else if (v.isList()) {
+      for (Value& item : v.asList()) {
+        if (!item.isMap())
+          throw errorAt(item.location(), expected + "a list holding " +
+                                             Value::typeName(item.type()) + " " + item.describe());
+        merge.sources.push_back(std::move(item));
+      }
+    } else {
+      throw errorAt(v.location(),
+                    expected + Value::typeName(v.type()) + (v.isNull() ? "" : " " + v.describe()));
+    }
+    frame.merge = std::move(merge);
+    frame.have_key = false;
+    frame.merge_key = false;
+  }
+
+  /// Inserts the merged entries where `<<` was written: keys written in the map win, then
+  /// earlier maps of the list over later ones (YAML 1.1). Each entry keeps its locations.
+  static void applyMerge(Frame& frame) {
+    Merge& merge = *frame.merge;
+    Value::MapEntries merged;
+    std::unordered_set<std::string> taken;
+    for (Value& source : merge.sources) {
+      for (auto& [key, child] : source.asMap()) {
+        if (frame.keys.count(key) != 0 || !taken.insert(key).second) continue;
+        merged.emplace_back(key, std::move(child));
+      }
+    }
+    auto& entries = frame.value.asMap();
+    entries.insert(entries.begin() + static_cast<std::ptrdiff_t>(merge.position),
+                   std::make_move_iterator(merged.begin()), std::make_move_iterator(merged.end()));
   }
 
   /// Stores a finished value in its parent. `size` counts the values it holds (what an alias
@@ -291,16 +363,20 @@ class ValueBuilder : public YAML::EventHandler {
       parent.value.asList().push_back(std::move(v));
       return;
     }
+    if (parent.merge_key) {
+      recordMerge(parent, std::move(v));
+      return;
+    }
     v.setKeyLocation(parent.key);
     parent.value.asMap().emplace_back(std::move(parent.key_text), std::move(v));
     parent.have_key = false;
   }
 
   std::string source_;
+  const std::string& text_;
   std::vector<Frame> stack_;
   std::optional<Value> root_;
   std::map<YAML::anchor_t, std::pair<Value, std::size_t>> anchors_;
-  int documents_ = 0;
   std::size_t count_ = 0;    // values completed so far
   std::size_t aliased_ = 0;  // of which copied by aliases
 };
@@ -310,16 +386,18 @@ SourceLocation markLocation(const YAML::Mark& mark, const std::string& source_na
   return {source_name, mark.line + 1, mark.column + 1};
 }
 
-/// Throws ConfigError "invalid YAML: ..." at yaml-cpp's mark if `text` is not valid YAML.
+ConfigError yamlError(const YAML::Exception& e, const std::string& text,
+                      const std::string& source_name) {
+  return errorAt(markLocation(e.mark, source_name), yamlErrorMessage(e, text));
+}
+
+/// Throws the ConfigError for yaml-cpp's syntax error if `text` is not valid YAML.
 void throwIfSyntaxError(const std::string& text, const std::string& source_name) {
   try {
-    std::istringstream stream(text);
-    YAML::Parser parser(stream);
     YamlSyntaxOnly ignore;
-    while (parser.HandleNextDocument(ignore)) {
-    }
+    parseOneDocument(text, ignore);
   } catch (const YAML::Exception& e) {
-    throw errorAt(markLocation(e.mark, source_name), "invalid YAML: " + e.msg);
+    throw yamlError(e, text, source_name);
   }
 }
 
@@ -327,15 +405,12 @@ void throwIfSyntaxError(const std::string& text, const std::string& source_name)
 
 Value parseYamlString(const std::string& text, const std::string& source_name) {
   checkText(text, source_name);
-  ValueBuilder builder(source_name);
+  ValueBuilder builder(source_name, text);
   try {
-    std::istringstream stream(text);
-    YAML::Parser parser(stream);
-    while (parser.HandleNextDocument(builder)) {
-    }
+    parseOneDocument(text, builder);
   } catch (const YAML::Exception& e) {
     throwIfSyntaxError(text, source_name);
-    throw errorAt(markLocation(e.mark, source_name), "invalid YAML: " + e.msg);
+    throw yamlError(e, text, source_name);
   } catch (const ConfigError&) {
     // yaml-cpp emits odd events before it notices some syntax errors (e.g. an unclosed '['),
     // which the builder may reject first: then the syntax error is the helpful message.

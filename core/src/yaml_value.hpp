@@ -9,9 +9,14 @@
 namespace softafford::core {
 
 /// Parses a YAML file into a Value tree with 1-based locations (file, line, col) on every value
-/// and key, and key paths assigned. Throws ConfigError (with FILE:LINE:COL where known) for a
-/// missing or unreadable file, an empty file, malformed YAML (yaml-cpp's mark), binary content /
-/// invalid UTF-8 / NUL bytes, more than one document, or a top level that is not a map.
+/// and key, and key paths assigned. Aliases are copied; YAML 1.1 merge keys (`<<: *a` or
+/// `<<: [*a, *b]`) insert the merged maps' entries where `<<` stands, keys written in the map
+/// winning, then earlier maps; merged values keep the locations where they were written.
+/// Throws ConfigError (with FILE:LINE:COL where known) for a missing or unreadable file, an
+/// empty file, malformed YAML (yaml-cpp's mark), binary content / invalid UTF-8 / NUL bytes,
+/// anything after the first document, duplicate keys, lists and maps nested deeper than
+/// kMaxYamlNesting, an undefined alias, or a top level that is not a map. The work is linear
+/// in the size of the text (plus what aliases copy, at most 100,000 values).
 Value loadYamlFile(const std::string& path);
 /// The same for text already in memory; `source_name` is the file name used in locations.
 Value parseYamlString(const std::string& text, const std::string& source_name);

@@ -306,14 +306,20 @@ class Assembler {
 
 }  // namespace
 
-Mesh readGmsh(const std::string& path, const GmshOptions& options, std::string* notes) {
+Mesh readGmshText(const std::string& data, const std::string& path, const GmshOptions& options,
+                  std::string* notes) {
   if (!std::isfinite(options.scale) || options.scale <= 0)
     throw MeshError(path + ": scale must be finite and > 0, got " + std::to_string(options.scale));
   if (!options.translate.allFinite()) throw MeshError(path + ": translate must be finite");
-  const std::string data = readWholeFile(path);
   MshText text(path, data);
   const MshContents contents = parseSections(text);
   return Assembler(path, contents, options).run(notes);
+}
+
+Mesh readGmsh(const std::string& path, const GmshOptions& options, std::string* notes) {
+  if (!std::isfinite(options.scale) || options.scale <= 0)
+    throw MeshError(path + ": scale must be finite and > 0, got " + std::to_string(options.scale));
+  return readGmshText(readWholeFile(path), path, options, notes);
 }
 
 }  // namespace softafford

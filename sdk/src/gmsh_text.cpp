@@ -48,7 +48,7 @@ constexpr MshElementType kTypes[] = {
 };
 
 bool isBlank(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+  return c == ' ' || c == '\t' || c == '\v' || c == '\f';
 }
 
 }  // namespace
@@ -71,16 +71,22 @@ std::string mshTypeDescription(int type, std::int64_t count) {
 }
 
 MshText::MshText(std::string path, std::string_view text) : path_(std::move(path)), text_(text) {
-  total_lines_ = 1 + static_cast<std::int64_t>(std::count(text.begin(), text.end(), '\n'));
+  // Lines end with LF, CRLF or a lone CR (old Mac files): a line break is an LF, or a CR
+  // not followed by an LF.
+  total_lines_ = 1;
+  for (std::size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n' || (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')))
+      ++total_lines_;
 }
 
 bool MshText::next() {
   while (pos_ < text_.size()) {
-    std::size_t end = text_.find('\n', pos_);
+    std::size_t end = text_.find_first_of("\r\n", pos_);
     if (end == std::string_view::npos) end = text_.size();
     current_ = text_.substr(pos_, end - pos_);
     line_ = next_line_++;
     pos_ = end + 1;
+    if (end + 1 < text_.size() && text_[end] == '\r' && text_[end + 1] == '\n') ++pos_;
     tokens_.clear();
     std::size_t i = 0;
     while (i < current_.size()) {
@@ -90,7 +96,7 @@ bool MshText::next() {
       if (i > start) {
         if (tokens_.size() == kMaxTokensPerLine)
           fail("line has more than " + std::to_string(kMaxTokensPerLine) +
-               " fields (not a Gmsh .msh file?)");
+               " fields (the largest Gmsh element has 125 nodes: not a Gmsh .msh file?)");
         tokens_.push_back(current_.substr(start, i - start));
       }
     }

@@ -66,7 +66,8 @@ void checkPlane(Value& plane, const Context& ctx) {
   Value* tolerance = plane.find("tolerance");
   if (tolerance == nullptr) {
     plane.set("tolerance", Value::real(kDefaultPlaneTolerance, {plane.location().file, 0, 0}));
-  } else if (!tolerance->isNumber() || !(tolerance->asReal() >= 0.0)) {
+  } else if (!tolerance->isNumber() || !(tolerance->asReal() >= 0.0) ||
+             std::isinf(tolerance->asReal())) {
     ctx.report(*tolerance, "expected a distance >= 0 (m), got " + given(*tolerance));
   } else if (tolerance->isInt()) {
     replaceKeepingOrigin(*tolerance, Value::real(static_cast<double>(tolerance->asInt())));

@@ -160,6 +160,10 @@ void checkValue(const ParameterSpec& spec, Value& v, const Context& ctx) {
         ctx.report(v, "expected a real number" + unitNote(spec) + ", got " + given(v));
         return;
       }
+      if (std::isinf(v.asReal()) && !spec.infiniteAllowed()) {
+        ctx.report(v, "expected a finite real number" + unitNote(spec) + ", got " + v.describe());
+        return;
+      }
       checkBounds(spec, v, ctx);  // before the conversion: messages show the number as written
       if (v.isInt()) replaceKeepingOrigin(v, Value::real(static_cast<double>(v.asInt())));
       return;
@@ -183,8 +187,9 @@ void checkValue(const ParameterSpec& spec, Value& v, const Context& ctx) {
       return;
     case ParameterType::RealVector:
       if (v.isNumber() && spec.minSize() <= 1 && spec.maxSize() != 0) wrapInList(v);
-      checkNumberVector(v, spec.minSize(), spec.maxSize(), spec.unitText(), ctx,
-                        [&](const Value& item) { checkBounds(spec, item, ctx); });
+      checkNumberVector(
+          v, spec.minSize(), spec.maxSize(), spec.unitText(), ctx,
+          [&](const Value& item) { checkBounds(spec, item, ctx); }, spec.infiniteAllowed());
       return;
     case ParameterType::IntList:
       if (v.isInt()) wrapInList(v);

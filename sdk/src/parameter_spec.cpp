@@ -148,6 +148,11 @@ ParameterSpec& ParameterSpec::kind(PluginKind k) {
   return *this;
 }
 
+ParameterSpec& ParameterSpec::allowInfinite() {
+  infinite_allowed_ = true;
+  return *this;
+}
+
 namespace schema_detail {
 
 std::string typePhrase(const ParameterSpec& spec) {

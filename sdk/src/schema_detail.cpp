@@ -96,7 +96,8 @@ std::string countPhrase(int min_size, int max_size, const std::string& noun) {
 }
 
 bool checkNumberVector(Value& v, int min_size, int max_size, const std::string& unit,
-                       const Context& ctx, const std::function<void(const Value&)>& each) {
+                       const Context& ctx, const std::function<void(const Value&)>& each,
+                       bool allow_infinite) {
   const std::string unit_note = unit.empty() ? "" : " (" + unit + ")";
   if (!v.isList()) {
     ctx.report(v, "expected a list of " + countPhrase(min_size, max_size, "numbers") + unit_note +
@@ -117,6 +118,11 @@ bool checkNumberVector(Value& v, int min_size, int max_size, const std::string& 
       ok = false;
       continue;
     }
+    if (std::isinf(item.asReal()) && !allow_infinite) {
+      ctx.report(item, "expected a finite number" + unit_note + ", got " + item.describe());
+      ok = false;
+      continue;
+    }
     if (each) each(item);
     if (item.isInt()) replaceKeepingOrigin(item, Value::real(static_cast<double>(item.asInt())));
   }
@@ -127,7 +133,7 @@ void reportUnknownKeys(const Value& map, const std::vector<std::string>& valid,
                        const std::string& what, const Context& ctx) {
   for (const auto& [key, child] : map.asMap()) {
     if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
-    std::string message = "unknown key '" + key + "'";
+    std::string message = "unknown key '" + abbreviate(key) + "'";
     if (!what.empty()) message += " in " + what;
     const std::string suggestion = closestMatch(key, valid);
     if (!suggestion.empty()) message += "; did you mean '" + suggestion + "'?";

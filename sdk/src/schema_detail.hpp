@@ -47,9 +47,11 @@ std::string boundsPhrase(const ParameterSpec& spec);
 
 /// Checks a list of numbers of size [min_size, max_size] (max -1: unbounded), converting
 /// integers to reals in place (after calling `each`, if given, on every number as written).
+/// Numbers must be finite (NaN never; .inf and -.inf only with `allow_infinite`).
 /// Reports every problem; returns false if there was one.
 bool checkNumberVector(Value& v, int min_size, int max_size, const std::string& unit,
-                       const Context& ctx, const std::function<void(const Value&)>& each = {});
+                       const Context& ctx, const std::function<void(const Value&)>& each = {},
+                       bool allow_infinite = false);
 
 /// Structural checks for ParameterType::NodeSet and ::PointRefs (see parameter_schema.hpp).
 void checkNodeSet(Value& v, const Context& ctx);

@@ -5,22 +5,13 @@ add_executable(test_value test_value.cpp)
 target_link_libraries(test_value PRIVATE SoftAfford::sdk GTest::gtest_main)
 gtest_discover_tests(test_value)
 
-# The core has no library target of its own here: compile the YAML sources directly.
-set(SOFTAFFORD_YAML_VALUE_SOURCES
-    ${PROJECT_SOURCE_DIR}/core/src/yaml_value.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/yaml_override.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/yaml_emit.cpp)
-add_executable(test_yaml_value test_yaml_value.cpp test_yaml_override.cpp
-               ${SOFTAFFORD_YAML_VALUE_SOURCES})
-target_include_directories(test_yaml_value PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
-target_link_libraries(test_yaml_value PRIVATE SoftAfford::sdk yaml-cpp GTest::gtest_main)
+add_executable(test_yaml_value test_yaml_value.cpp test_yaml_override.cpp test_yaml_robustness.cpp)
+target_link_libraries(test_yaml_value PRIVATE softafford_yaml GTest::gtest_main)
 target_compile_definitions(test_yaml_value PRIVATE
   SOFTAFFORD_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(test_yaml_value)
 
 # Schema tests read their input from YAML text, so that every location is a real one.
-add_executable(test_schema test_schema.cpp test_schema_node_sets.cpp
-               ${SOFTAFFORD_YAML_VALUE_SOURCES})
-target_include_directories(test_schema PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
-target_link_libraries(test_schema PRIVATE SoftAfford::sdk yaml-cpp GTest::gtest_main)
+add_executable(test_schema test_schema.cpp test_schema_node_sets.cpp)
+target_link_libraries(test_schema PRIVATE softafford_yaml GTest::gtest_main)
 gtest_discover_tests(test_schema)

@@ -176,3 +176,38 @@ TEST(Gmsh, ReorientClockwisePlanarTriangle) {
 
 }  // namespace
 }  // namespace softafford
+
+namespace softafford {
+namespace {
+
+std::string withLineEnds(std::string text, const std::string& ending) {
+  std::string out;
+  for (char c : text) out += c == '\n' ? ending : std::string(1, c);
+  return out;
+}
+
+// Files from old Mac tools end lines with a lone CR; Windows ones with CRLF (issue 16: a
+// CR-only file was "line has more than 1024 fields").
+TEST(Gmsh, LineEndsLfCrlfAndCrReadTheSame) {
+  for (const std::string* sample : {&kMsh1TwoTets, &kMsh22Square, &kMsh41TwoTets}) {
+    const Mesh lf = readGmshText(*sample, "lf.msh");
+    for (const std::string ending : {"\r\n", "\r"}) {
+      const Mesh other = readGmshText(withLineEnds(*sample, ending), "other.msh");
+      EXPECT_EQ(other.nodeCount(), lf.nodeCount());
+      EXPECT_EQ(other.elements, lf.elements);
+      EXPECT_EQ(other.rest, lf.rest);
+    }
+  }
+  // Line numbers count CR-only line ends too: node 30 is on line 5.
+  std::string broken = withLineEnds(kMsh1TwoTets, "\r");
+  broken.replace(broken.find("30 0 1 0"), 8, "30 0 x 0");
+  try {
+    readGmshText(broken, "cr.msh");
+    ADD_FAILURE() << "expected a MeshError";
+  } catch (const MeshError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("cr.msh:5: ", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace softafford

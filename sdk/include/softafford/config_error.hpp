@@ -1,6 +1,7 @@
 // Configuration errors: anchored to the YAML source, collected before anything is built.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +21,11 @@ struct Diagnostic {
 
   std::string str() const;
 };
+
+/// `text` as echoed into a one-line message: control characters escaped (\n, \t, \x01), and
+/// beyond `limit` bytes cut (never inside a UTF-8 sequence) with "... (N bytes)" appended, so
+/// that a 100 KB value cannot make a 100 KB error line.
+SOFTAFFORD_API std::string abbreviate(const std::string& text, std::size_t limit = 40);
 
 /// Thrown for invalid configuration; carries one or more diagnostics. Plugins throw it
 /// (usually through Value::error) from their factories for checks a schema cannot express;

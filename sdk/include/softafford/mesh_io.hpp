@@ -52,6 +52,10 @@ struct GmshOptions {
 /// unsupported versions, truncated files or any other malformed content.
 Mesh readGmsh(const std::string& path, const GmshOptions& options = {},
               std::string* notes = nullptr);
+/// The same for the contents of a .msh file already in memory; `name` stands for the file in
+/// messages. Lines may end with LF, CRLF or CR.
+Mesh readGmshText(const std::string& text, const std::string& name, const GmshOptions& options = {},
+                  std::string* notes = nullptr);
 
 /// Checks every element: indices in range and distinct, finite coordinates, measure above
 /// a tolerance relative to the mesh size, and (for d = 2 triangles and tets) positive

@@ -76,6 +76,9 @@ class ParameterSpec {
   ParameterSpec& size(int min_size, int max_size);                    ///< for vectors and lists
   ParameterSpec& schema(std::shared_ptr<const ParameterSchema> sub);  ///< Section(List)
   ParameterSpec& kind(PluginKind k);                                  ///< Plugin(List)
+  /// Reals (Real, RealVector) are finite unless the key allows .inf and -.inf with this; .nan
+  /// is never a valid number.
+  ParameterSpec& allowInfinite();
 
   const std::string& name() const { return name_; }
   ParameterType type() const { return type_; }
@@ -93,6 +96,7 @@ class ParameterSpec {
   int maxSize() const { return max_size_; }  ///< -1: unbounded
   const std::shared_ptr<const ParameterSchema>& subSchema() const { return sub_; }
   std::optional<PluginKind> pluginKind() const { return kind_; }
+  bool infiniteAllowed() const { return infinite_allowed_; }
   /// "real, Pa, > 0, default 10000" — for `softafford plugins NAME`.
   std::string summary() const;
 
@@ -110,6 +114,7 @@ class ParameterSpec {
   int min_size_ = 0, max_size_ = -1;
   std::shared_ptr<const ParameterSchema> sub_;
   std::optional<PluginKind> kind_;
+  bool infinite_allowed_ = false;
 };
 
 /// Callback used during validation to validate nested plugin sections (Plugin/PluginList

@@ -1,0 +1,3 @@
+a: !!float 3
+b: !!str 4
+c: !custom 5

@@ -1,0 +1,2 @@
+name: demo
+fixed: &nodes [0, *nodes]

@@ -1,0 +1,3 @@
+name: two_documents
+---
+,
