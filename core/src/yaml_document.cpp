@@ -6,7 +6,9 @@
 
 #include <cstring>
 #include <sstream>
+
 #include <string>
+#include "softafford/config_error.hpp"
 
 namespace softafford::core {
 namespace {
@@ -61,6 +63,11 @@ std::string trailingMessage(const std::string& text, const YAML::Mark& mark) {
 }
 
 }  // namespace
+
+std::string keyTooLongMessage(const std::string& key) {
+  return "a key of " + std::to_string(key.size()) + " bytes ('" + abbreviate(key) +
+         "'): keys are names of at most " + std::to_string(kMaxYamlKeyLength) + " bytes";
+}
 
 YamlNestingTooDeep::YamlNestingTooDeep(const YAML::Mark& mark)
     : YAML::ParserException(mark, nestingMessage()) {}

@@ -13,6 +13,12 @@ namespace softafford::core {
 /// levels; yaml-cpp itself gives up at 500 with the message "bad file").
 constexpr std::size_t kMaxYamlNesting = 100;
 
+/// Keys longer than this are an error: keys are names, and YAML limits an implicit key to 1024
+/// characters on its line (so a longer one could not be written back by toYaml).
+constexpr std::size_t kMaxYamlKeyLength = 256;
+/// "a key of N bytes ("abc..."): keys are names of at most 256 bytes".
+std::string keyTooLongMessage(const std::string& key);
+
 /// Thrown by event handlers when a list or map opens more than kMaxYamlNesting levels deep.
 class YamlNestingTooDeep : public YAML::ParserException {
  public:

@@ -58,10 +58,12 @@ std::vector<Segment> parseKeyPath(const std::string& path, const SourceLocation&
       while (i < path.size() && isKeyChar(path[i])) ++i;
       if (i == start) {
         if (i < path.size() && path[i] != '.' && path[i] != '[')
-          throw fail(i, std::string("invalid character '") + path[i] +
+          throw fail(i, "invalid character '" + abbreviate(std::string(1, path[i])) +
                             "' in key (keys use letters, digits, '_' and '-')");
         throw fail(i, "empty key");
       }
+      if (i - start > kMaxYamlKeyLength)
+        throw fail(start, keyTooLongMessage(path.substr(start, i - start)));
       segments.push_back({false, path.substr(start, i - start), 0, static_cast<int>(start) + 1});
     }
   }
@@ -92,6 +94,8 @@ class FlowValueBuilder : public YAML::EventHandler {
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
                 const std::string& text) override {
     if (expectingKey()) {
+      if (text.size() > kMaxYamlKeyLength)
+        throw ConfigError(Diagnostic{at(mark), "", "", keyTooLongMessage(text)});
       keys_.push_back({text, at(mark)});
       stack_.back().have_key = true;
       return;

@@ -214,7 +214,9 @@ class ValueBuilder : public YAML::EventHandler {
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                 const std::string& text) override {
     if (expectingKey()) {
-      if (anchor != YAML::NullAnchor) anchors_[anchor] = {Value::string(text, loc(mark)), 1};
+      if (anchor != YAML::NullAnchor)
+        anchors_.insert_or_assign(anchor,
+                                  std::make_pair(Value::string(text, loc(mark)), std::size_t{1}));
       setKey(text, loc(mark), tag == "?" && text == kMergeKey);
       return;
     }
@@ -270,6 +272,7 @@ class ValueBuilder : public YAML::EventHandler {
   }
 
   void setKey(const std::string& key, const SourceLocation& where, bool merge) {
+    if (key.size() > kMaxYamlKeyLength) throw errorAt(where, keyTooLongMessage(key));
     Frame& frame = stack_.back();
     // Entries are stored as their values complete; `<<` has none (kMergeEntry).
     const auto [existing, inserted] =
@@ -353,7 +356,7 @@ class ValueBuilder : public YAML::EventHandler {
   /// to it would add), `added` what it adds to the document now.
   void complete(Value v, YAML::anchor_t anchor, std::size_t size, std::size_t added) {
     count_ += added;
-    if (anchor != YAML::NullAnchor) anchors_[anchor] = {v, size};
+    if (anchor != YAML::NullAnchor) anchors_.insert_or_assign(anchor, std::make_pair(v, size));
     if (stack_.empty()) {
       root_ = std::move(v);
       return;

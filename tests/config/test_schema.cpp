@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "softafford/parameter_schema.hpp"
 #include "softafford/plugin_kind.hpp"
@@ -160,6 +161,27 @@ TEST(Schema, BoundsAndVectorSizes) {
   const Validated nan = validate("model: {e: .nan}\n", s);
   ASSERT_EQ(nan.out.size(), 1u);
   EXPECT_EQ(nan.out[0].message, "expected a real number, got real .nan");
+}
+
+// Reals are finite unless the key allows infinity (issue 16: `.inf` passed validation and
+// the run failed later with NaN residuals).
+TEST(Schema, RealsAreFiniteUnlessTheKeyAllowsInfinity) {
+  ParameterSchema s = modelSchema();
+  s.real("timeout").unit("s").optional().greaterThan(0).allowInfinite();
+  s.realVector("limits", 1, 3).optional().allowInfinite();
+  const Validated v = validate(
+      "model:\n  youngs_modulus: .inf\n  size: [1, -.inf]\n  poisson_ratio: .nan\n"
+      "  timeout: .inf\n  limits: [-.inf, 2, .inf]\n",
+      s);
+  const std::vector<std::string> expected{
+      // in the schema's order
+      "cfg.yaml:2:19: error: model.youngs_modulus (pd): expected a finite real number (Pa), "
+      "got .inf",
+      "cfg.yaml:4:18: error: model.poisson_ratio (pd): expected a real number, got real .nan",
+      "cfg.yaml:3:13: error: model.size[1] (pd): expected a finite number (m), got -.inf"};
+  EXPECT_EQ(v.messages(), expected);
+  EXPECT_TRUE(std::isinf(v.model().getReal("timeout")));
+  EXPECT_EQ(v.model().getVector("limits")[2], std::numeric_limits<double>::infinity());
 }
 
 TEST(Schema, NullForATypedKeyIsAnError) {

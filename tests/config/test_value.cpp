@@ -7,6 +7,8 @@
 
 #include "softafford/value.hpp"
 
+#include "config_error_of.hpp"
+
 namespace softafford {
 namespace {
 
@@ -30,14 +32,7 @@ Value sampleTree() {
   return root;
 }
 
-std::string messageOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no ConfigError)";
-}
+using config_test::errorOf;
 
 TEST(Value, FactoriesAndTypes) {
   EXPECT_TRUE(Value().isNull());
@@ -83,15 +78,15 @@ TEST(Value, AssignPathsUsesDotsAndZeroBasedIndices) {
 TEST(Value, TypeMismatchIsAnchoredAtTheValueWithItsPath) {
   const Value root = sampleTree();
   const Value& mesh = root.at("model").at("mesh");
-  EXPECT_EQ(messageOf([&] { mesh.getReal("spacing"); }),
+  EXPECT_EQ(errorOf([&] { mesh.getReal("spacing"); }),
             "model.yaml:3:14: error: model.mesh.spacing: expected a real number, got string "
             "\"abc\"");
-  EXPECT_EQ(messageOf([&] { mesh.getInt("spacing"); }),
+  EXPECT_EQ(errorOf([&] { mesh.getInt("spacing"); }),
             "model.yaml:3:14: error: model.mesh.spacing: expected an integer, got string \"abc\"");
-  EXPECT_EQ(messageOf([&] { mesh.getBool("spacing"); }),
+  EXPECT_EQ(errorOf([&] { mesh.getBool("spacing"); }),
             "model.yaml:3:14: error: model.mesh.spacing: expected true or false, got string "
             "\"abc\"");
-  EXPECT_EQ(messageOf([&] { mesh.at("size").asString(); }),
+  EXPECT_EQ(errorOf([&] { mesh.at("size").asString(); }),
             "model.yaml:4:11: error: model.mesh.size: expected a string, got list [0.1, 2, 0.3]");
   try {
     mesh.getReal("spacing");
@@ -105,9 +100,9 @@ TEST(Value, TypeMismatchIsAnchoredAtTheValueWithItsPath) {
 
 TEST(Value, MissingKeyIsAnchoredAtTheMap) {
   const Value root = sampleTree();
-  EXPECT_EQ(messageOf([&] { root.at("model").at("mesh").at("spacingg"); }),
+  EXPECT_EQ(errorOf([&] { root.at("model").at("mesh").at("spacingg"); }),
             "model.yaml:2:3: error: model.mesh.spacingg: missing key 'spacingg'");
-  EXPECT_EQ(messageOf([&] { root.at("model").at("order").at("x"); }).substr(0, 40),
+  EXPECT_EQ(errorOf([&] { root.at("model").at("order").at("x"); }).substr(0, 40),
             "<unknown>: error: model.order: expected ");
 }
 
@@ -121,11 +116,11 @@ TEST(Value, VectorsAndIntLists) {
   EXPECT_EQ(Value::real(4.0).asVector().size(), 1);  // a number is a vector of one
   EXPECT_EQ(Value::integers({4, 5}).asIntList(), (std::vector<int>{4, 5}));
   EXPECT_EQ(Value::integer(9).asIntList(), (std::vector<int>{9}));
-  EXPECT_EQ(messageOf([&] { root.at("model").getIntList("order"); }),
+  EXPECT_EQ(errorOf([&] { root.at("model").getIntList("order"); }),
             "model.yaml:5:14: error: model.order[1]: expected an integer, got real 2.5");
-  EXPECT_EQ(messageOf([] { Value::integer(std::int64_t{1} << 40).asIntList(); }),
+  EXPECT_EQ(errorOf([] { Value::integer(std::int64_t{1} << 40).asIntList(); }),
             "<unknown>: error: integer 1099511627776 is out of range");
-  EXPECT_EQ(messageOf([] { Value::string("x").asVector(); }),
+  EXPECT_EQ(errorOf([] { Value::string("x").asVector(); }),
             "<unknown>: error: expected a list of numbers, got string \"x\"");
 }
 

@@ -8,17 +8,12 @@
 #include "softafford/parameter_schema.hpp"
 #include "yaml_value.hpp"
 
+#include "config_error_of.hpp"
+
 namespace softafford::core {
 namespace {
 
-std::string errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no ConfigError)";
-}
+using config_test::errorOf;
 
 Value sample() {
   return parseYamlString(

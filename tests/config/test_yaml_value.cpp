@@ -10,17 +10,12 @@
 
 #include "yaml_value.hpp"
 
+#include "config_error_of.hpp"
+
 namespace softafford::core {
 namespace {
 
-std::string errorOf(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "(no ConfigError)";
-}
+using config_test::errorOf;
 
 std::string parseError(const std::string& text) {
   return errorOf([&] { parseYamlString(text, "cfg.yaml"); });
