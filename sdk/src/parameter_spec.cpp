@@ -162,6 +162,11 @@ ParameterSpec& ParameterSpec::lengthInDimensions(std::vector<int> multiples) {
   return *this;
 }
 
+ParameterSpec& ParameterSpec::allowInfinite() {
+  infinite_allowed_ = true;
+  return *this;
+}
+
 namespace schema_detail {
 
 std::string typePhrase(const ParameterSpec& spec) {

@@ -129,7 +129,7 @@ softafford_config_error(contact_is_fixed "${pretension}"
 add_test(NAME configs.error.stop_bounds_per_feature_component
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/expect_config_error.sh" $<TARGET_FILE:softafford>
                  "${PROJECT_SOURCE_DIR}/configs/paper/pretension_jt.yaml"
-                 "error: stop.feature_error_below (pipeline): expected 1 or 3 bounds (one per feature component), got 2"
+                 "error: stop.feature_error_below (pipeline): expected 1 bound (for every component) or 3 (one per feature component), got 2"
                  --set "stop.feature_error_below=[1.0e-4, 1.0e-4]")
 
 # The README's override with a mistaken key gets a suggestion (keys of list elements too).

@@ -185,7 +185,7 @@ TEST(ConfigErrors, StopBoundsMustMatchTheFeatureComponents) {
   Checked c =
       check(replaceLine(kValid, 17, "stop: {feature_error_below: [1.0e-4, 1.0e-4, 1.0e-4]}"));
   expectError(c, c.file + ":17:29: error: stop.feature_error_below (pipeline)",
-              "expected 1 or 4 bounds (one per feature component), got 3");
+              "expected 1 bound (for every component) or 4 (one per feature component), got 3");
 }
 
 TEST(ConfigErrors, VectorLengthTiedToTheDimensionIsCheckedByTheCore) {

@@ -83,6 +83,9 @@ class ParameterSpec {
   /// at the key: a feature needs no size check of its own.
   ParameterSpec& lengthInDimensions(std::vector<int> multiples = {1});
   static constexpr int kMarkersInUse = -1;
+  /// Reals (Real, RealVector) are finite unless the key allows .inf and -.inf with this; .nan
+  /// is never a valid number.
+  ParameterSpec& allowInfinite();
 
   const std::string& name() const { return name_; }
   ParameterType type() const { return type_; }
@@ -102,6 +105,7 @@ class ParameterSpec {
   std::optional<PluginKind> pluginKind() const { return kind_; }
   /// The k of lengthInDimensions(); empty when the length is not tied to the dimension.
   const std::vector<int>& dimensionMultiples() const { return dimension_multiples_; }
+  bool infiniteAllowed() const { return infinite_allowed_; }
   /// "real, Pa, > 0, default 10000" — for `softafford plugins NAME`.
   std::string summary() const;
 
@@ -120,6 +124,7 @@ class ParameterSpec {
   std::shared_ptr<const ParameterSchema> sub_;
   std::optional<PluginKind> kind_;
   std::vector<int> dimension_multiples_;
+  bool infinite_allowed_ = false;
 };
 
 /// Callback used during validation to validate nested plugin sections (Plugin/PluginList
