@@ -17,3 +17,21 @@ target_link_libraries(qualisys_source_test PRIVATE softafford_qualisys_impl soft
                       softafford_core GTest::gtest_main)
 gtest_discover_tests(qualisys_source_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120)
+
+# End to end: the CLI with the qualisys plugin and the runtime tests' actuator/feature/
+# controller plugins, against the fake.
+# (tests/runtime, which builds those plugins, comes later in the sort: test the group list.)
+if(TARGET softafford AND (NOT SOFTAFFORD_TEST_GROUPS OR "runtime" IN_LIST SOFTAFFORD_TEST_GROUPS))
+  add_executable(qualisys_run_test qualisys_run_test.cpp ../runtime/cli_runner.cpp)
+  target_include_directories(qualisys_run_test PRIVATE ../runtime)
+  target_link_libraries(qualisys_run_test PRIVATE softafford_fake_qtm GTest::gtest_main yaml-cpp)
+  target_compile_definitions(qualisys_run_test PRIVATE
+    SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
+    TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
+    QUALISYS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
+  add_dependencies(qualisys_run_test softafford softafford_plugin_qualisys
+                   softafford_plugin_test_actuator softafford_plugin_test_feature
+                   softafford_plugin_test_controller)
+  gtest_discover_tests(qualisys_run_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 180)
+endif()

@@ -223,6 +223,21 @@ TEST(QualisysSource, UnreachableServerIsARuntimeFaultAtStart) {
   EXPECT_THROW(s->start(), RuntimeFault);
 }
 
+TEST(QualisysSource, AServerThatNeverStreamsIsARuntimeFaultAtStart) {
+  FakeQtm fake(threeLabels());
+  fake.setStalled(true);  // handshake fine, no frame
+  auto s = make(fake.port(), "  connect_timeout: 0.3\n");
+  try {
+    s->start();
+    FAIL() << "started without a frame";
+  } catch (const RuntimeFault& e) {
+    EXPECT_NE(std::string(e.what()).find("no 3D frame arrived within connect_timeout"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(s->latest(0.0));
+}
+
 TEST(QualisysSource, AMissingLabelIsARuntimeFaultNamingIt) {
   FakeQtmOptions o = threeLabels();
   o.labels = {"back", "side", "other"};

@@ -92,6 +92,22 @@ void QualisysSource::start() {
     throw RuntimeFault(std::string("qualisys: ") + e.what());
   }
   reader_ = std::thread([this] { readerLoop(); });
+  // The stream is open when frames flow: the run's first step needs one (sensor_timeout).
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(connect_timeout_));
+  for (;;) {
+    {
+      std::lock_guard lock(mutex_);
+      if (has_frame_) return;
+    }
+    if (std::chrono::steady_clock::now() > deadline) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  stop();
+  throw RuntimeFault("qualisys: connected to " + host_ + ":" + std::to_string(port_) +
+                     " but no 3D frame arrived within connect_timeout (" +
+                     std::to_string(connect_timeout_) + " s)");
 }
 
 void QualisysSource::stop() noexcept {

@@ -7,8 +7,9 @@
 // x and y of p (the tissue plane is the tissue frame's xy plane). Occluded markers (NaN in
 // QTM) are reported invalid, never as numbers.
 //
-// Threads: start() connects and completes the handshake synchronously (RuntimeFault if QTM
-// cannot be reached or lacks a label); then a reader thread receives frames and keeps the
+// Threads: start() connects, completes the handshake and waits for the first frame, all
+// bounded by connect_timeout (RuntimeFault if QTM cannot be reached, lacks a label or sends
+// no frame); then a reader thread receives frames and keeps the
 // newest; latest() only copies it under a mutex and never waits on the network. The frame's
 // timestamp is the run time at which it was received (now - its age), so the core's
 // sensor_timeout turns a stalled or dropped stream into a fault. A dropped connection is
