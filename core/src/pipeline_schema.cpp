@@ -58,6 +58,10 @@ std::shared_ptr<const ParameterSchema> pipelineSchema() {
     s->integer("seed").defaultValue(0).min(0).doc("seed of every random source in the run");
     s->real("dt").unit("s").defaultValue(0.01).greaterThan(0).doc("control period");
     s->integer("max_steps").defaultValue(1000).min(1).doc("stop after this many control steps");
+    s->integer("target_frames")
+        .defaultValue(1)
+        .range(1, 10000)
+        .doc("latch the targets from the mean of the first N new frames with every marker valid");
 
     auto stop = std::make_shared<ParameterSchema>();
     stop->real("loss_below")

@@ -13,6 +13,7 @@
 #include "safety_filter.hpp"
 #include "softafford/interrupt.hpp"
 #include "stop_criteria.hpp"
+#include "target_average.hpp"
 
 namespace softafford::core {
 namespace {
@@ -136,6 +137,8 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
   bool has_target_markers = false;
   Vector tool_positions = p.contact_rest;
   double last_frame_time = -std::numeric_limits<double>::infinity();
+  TargetAverage target_average(static_cast<int>(root.getInt("target_frames")));
+  bool latched = false;
   double loss = 0.0;
   Vector kappa;
   LogRow row;
@@ -175,7 +178,8 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
       }
       // Sense.
       auto t0 = Clock::now();
-      if (auto frame = p.sensor->latest(t)) {
+      const std::optional<MarkerFrame> frame = p.sensor->latest(t);
+      if (frame) {
         markers.update(*frame);
         last_frame_time = frame->timestamp;
       }
@@ -187,18 +191,35 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
       const Vector& s = markers.positions();
       timings.record(kSense, msSince(t0));
 
+      // Targets: from the first frame, or the mean of the first target_frames valid frames
+      // (no action until then; these steps count toward max_steps).
+      const bool latch = !latched;
+      if (latch && target_average.frames() > 1 &&
+          !(frame && target_average.add(*frame, s, markers.valid()))) {
+        if (step >= p.max_steps) {
+          fault("targets not latched: " + std::to_string(target_average.count()) + " of " +
+                std::to_string(target_average.frames()) +
+                " target_frames with every marker valid within max_steps");
+          break;
+        }
+        if (p.world) p.world->advanceTo(t + p.dt);
+        continue;
+      }
+
       // Features.
       t0 = Clock::now();
-      if (step == 0) {
-        target = p.features.target(s);
-        target_markers = s;
-        has_target_markers = p.features.targetMarkerPositions(s, target_markers, target_used);
-        if (p.affordance) scoreAffordance(p, s, target, result);
+      if (latch) {
+        const Vector s0 = target_average.frames() > 1 ? target_average.mean() : s;
+        target = p.features.target(s0);
+        target_markers = s0;
+        has_target_markers = p.features.targetMarkerPositions(s0, target_markers, target_used);
+        if (p.affordance) scoreAffordance(p, s0, target, result);
+        latched = true;
       }
       kappa = p.features.value(s);
       const Matrix dkappa_ds = p.features.jacobian(s);
       loss = p.features.loss(kappa, target);
-      if (step == 0) result.initial_loss = loss;
+      if (latch) result.initial_loss = loss;
       timings.record(kFeatures, msSince(t0));
 
       if (auto reason = stop.check(kappa, target, loss, result.initial_loss)) {
