@@ -26,7 +26,7 @@ std::shared_ptr<const ParameterSchema> qualisysSchema() {
         .defaultValue(2.0)
         .greaterThan(0)
         .unit("s")
-        .doc("bound on connecting and on each reply of the handshake");
+        .doc("bound on connecting, on each reply of the handshake and on the first frame");
     s->real("frame_timeout")
         .defaultValue(0.5)
         .greaterThan(0)
