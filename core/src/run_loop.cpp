@@ -158,8 +158,9 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
     result.stop_reason = "interrupted";
   };
 
-  for (auto& binding : p.actuators) binding.actuator->start();
+  // The sensor first: when it cannot be reached (RuntimeFault), no actuator was enabled.
   p.sensor->start();
+  for (auto& binding : p.actuators) binding.actuator->start();
   // Stops the actuators within milliseconds of an interrupt, even inside a long step; the
   // control thread unwinds at its solvers' next check (softafford/interrupt.hpp).
   std::optional<InterruptWatcher> watcher(std::in_place, [&p] { stopActuators(p); });

@@ -80,5 +80,22 @@ TEST(QualisysRun, AStalledStreamIsASensorFaultThatStopsTheActuatorsWithStatus3) 
   EXPECT_GE(rec.size(), 2u);      // after it had been commanded
 }
 
+TEST(QualisysRun, AnUnreachableServerEndsTheRunWithStatus3BeforeAnyCommand) {
+  int port;
+  {
+    FakeQtm gone(bench());
+    port = gone.port();
+  }  // closed: connections are refused
+  const std::string dir = test::freshDir("qualisys_unreachable");
+  std::vector<std::string> a = args(dir, port, 30, dir + "/record.txt");
+  a.insert(a.end(), {"--set", "sensor.connect_timeout=0.5"});
+  const test::CliResult r = test::runCli(a);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("qualisys: connecting to 127.0.0.1:" + std::to_string(port)),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(lines(dir + "/record.txt").empty());  // no actuator was commanded
+}
+
 }  // namespace
 }  // namespace softafford
