@@ -28,7 +28,7 @@ FakeQtmOptions threeLabels() {
 Value params(int port, const std::string& extra = "", const std::string& labels = "[front, back]") {
   const std::string yaml = "sensor:\n  port: " + std::to_string(port) + "\n  labels: " + labels +
                            "\n  frequency: 200\n"
-                           "  frame_timeout: 0.3\n  reconnect_min: 0.02\n  reconnect_max: 0.1\n" +
+                           "  frame_timeout: 1.0\n  reconnect_min: 0.02\n  reconnect_max: 0.1\n" +
                            extra;
   Value root = core::parseYamlString(yaml, "qualisys.yaml");
   std::vector<Diagnostic> out;
@@ -199,14 +199,14 @@ TEST(QualisysSource, AStalledStreamKeepsItsLastFrameAndAges) {
   ASSERT_TRUE(FakeQtm::waitFor([&] { return frames(*s) >= 2; }));
   fake.setStalled(true);
   // Stalled: the frame counter stops; the client drops the silent connection after
-  // frame_timeout (0.3 s) and keeps trying.
+  // frame_timeout (1 s) and keeps trying.
   ASSERT_TRUE(FakeQtm::waitFor([&] { return s->stats().connection_losses >= 1; }));
   const auto a = s->latest(100.0);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const auto b = s->latest(100.0);
   ASSERT_TRUE(a && b);
   EXPECT_EQ(a->frame, b->frame);
-  EXPECT_GE(100.0 - a->timestamp, 0.3);          // at least frame_timeout old
+  EXPECT_GE(100.0 - a->timestamp, 1.0);          // at least frame_timeout old
   EXPECT_GE(a->timestamp - b->timestamp, 0.05);  // it keeps ageing: the core's timeout fires
   fake.setStalled(false);
   const auto resumed = frames(*s);

@@ -192,9 +192,11 @@ void QualisysSource::handshake(QtmConnection& c) {
   const std::string rate =
       frequency_ > 0 ? "Frequency:" + std::to_string(frequency_) : std::string("AllFrames");
   c.sendCommand("StreamFrames " + rate + " 3D", timeout);  // success has no reply
-  std::lock_guard lock(mutex_);
-  ++stats_.connections;
-  stats_.version = version;
+  {
+    std::lock_guard lock(mutex_);
+    ++stats_.connections;
+    stats_.version = version;
+  }
   log(LogLevel::Info, "connected to " + host_ + ":" + std::to_string(port_) + ", protocol " +
                           version + ", " + std::to_string(qtm_labels->size()) +
                           " labels, streaming 3D at " + rate);

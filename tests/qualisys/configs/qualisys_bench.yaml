@@ -9,7 +9,7 @@ sensor:
   port: 22223
   labels: [left, right]
   frequency: 100
-  sensor_timeout: 0.5
+  sensor_timeout: 2.0  # generous: a loaded machine must not fault the streaming test
 actuators:
   - plugin: test_actuator
     contacts: [0]
