@@ -47,6 +47,16 @@ std::uint64_t frames(const QualisysSource& s) {
   return s.stats().frames;
 }
 
+// The RuntimeFault text of start(), or "started" if it did not throw.
+std::string startFault(QualisysSource& s) {
+  try {
+    s.start();
+  } catch (const RuntimeFault& e) {
+    return e.what();
+  }
+  return "started";
+}
+
 TEST(QualisysSource, StreamsLabelledMarkersInMetresInTheTissueFrame) {
   FakeQtm fake(threeLabels());
   // R: 90 degrees about z (x_tissue = -y_mocap, y_tissue = x_mocap); t in m.
@@ -227,14 +237,8 @@ TEST(QualisysSource, AServerThatNeverStreamsIsARuntimeFaultAtStart) {
   FakeQtm fake(threeLabels());
   fake.setStalled(true);  // handshake fine, no frame
   auto s = make(fake.port(), "  connect_timeout: 0.3\n");
-  try {
-    s->start();
-    FAIL() << "started without a frame";
-  } catch (const RuntimeFault& e) {
-    EXPECT_NE(std::string(e.what()).find("no 3D frame arrived within connect_timeout"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string fault = startFault(*s);
+  EXPECT_NE(fault.find("no 3D frame arrived within connect_timeout"), std::string::npos) << fault;
   EXPECT_FALSE(s->latest(0.0));
 }
 
@@ -243,14 +247,10 @@ TEST(QualisysSource, AMissingLabelIsARuntimeFaultNamingIt) {
   o.labels = {"back", "side", "other"};
   FakeQtm fake(o);
   auto s = make(fake.port());
-  try {
-    s->start();
-    FAIL() << "started without label 'front'";
-  } catch (const RuntimeFault& e) {
-    EXPECT_NE(std::string(e.what()).find("label 'front' is not among QTM's 3D labels"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string fault = startFault(*s);
+  EXPECT_NE(fault.find("label 'front' is not among QTM's 3D labels [back, side, other]"),
+            std::string::npos)
+      << fault;
 }
 
 TEST(QualisysSource, BadConfigurationsAreLocatedConfigErrors) {
