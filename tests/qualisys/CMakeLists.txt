@@ -1,0 +1,37 @@
+# The qualisys sensor plugin: its packet and label parsers (a malformed-packet corpus), and
+# the source against the fake QTM server of tests/fakes on 127.0.0.1.
+include(GoogleTest)
+find_package(Threads REQUIRED)
+
+add_library(softafford_fake_qtm STATIC ../fakes/fake_qtm.cpp)
+target_include_directories(softafford_fake_qtm PUBLIC ../fakes)
+target_link_libraries(softafford_fake_qtm PUBLIC Threads::Threads)
+
+add_executable(qualisys_parser_test qtm_packet_test.cpp qtm_labels_test.cpp)
+target_link_libraries(qualisys_parser_test PRIVATE softafford_qualisys_parser softafford_fake_qtm
+                      GTest::gtest_main)
+gtest_discover_tests(qualisys_parser_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60)
+
+add_executable(qualisys_source_test qualisys_source_test.cpp)
+target_link_libraries(qualisys_source_test PRIVATE softafford_qualisys_impl softafford_fake_qtm
+                      softafford_core GTest::gtest_main)
+gtest_discover_tests(qualisys_source_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 120)
+
+# End to end: the CLI with the qualisys plugin and the runtime tests' actuator/feature/
+# controller plugins, against the fake.
+# (tests/runtime, which builds those plugins, comes later in the sort: test the group list.)
+if(TARGET softafford AND (NOT SOFTAFFORD_TEST_GROUPS OR "runtime" IN_LIST SOFTAFFORD_TEST_GROUPS))
+  add_executable(qualisys_run_test qualisys_run_test.cpp ../runtime/cli_runner.cpp)
+  target_include_directories(qualisys_run_test PRIVATE ../runtime)
+  target_link_libraries(qualisys_run_test PRIVATE softafford_fake_qtm GTest::gtest_main yaml-cpp)
+  target_compile_definitions(qualisys_run_test PRIVATE
+    SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
+    TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
+    QUALISYS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
+  add_dependencies(qualisys_run_test softafford softafford_plugin_qualisys
+                   softafford_plugin_test_actuator softafford_plugin_test_feature
+                   softafford_plugin_test_controller)
+  gtest_discover_tests(qualisys_run_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 180)
+endif()
