@@ -369,3 +369,49 @@ Parsed<SetupRequest> parseInputSetupRequest(ByteSpan body) {
 }
 
 }  // namespace softafford::ur
+
+namespace softafford::ur {
+
+StreamSummary decodeControllerStream(ByteSpan bytes, const Recipe& output) {
+  StreamSummary summary;
+  PacketSplitter splitter;
+  splitter.push(bytes);
+  auto reject = [&](const std::string& error) {
+    ++summary.rejected;
+    if (summary.first_error.empty()) summary.first_error = error;
+  };
+  for (;;) {
+    Parsed<Bytes> packet = splitter.next();
+    if (!packet) {
+      if (!splitter.needsMore()) {
+        summary.broken = true;
+        if (summary.first_error.empty()) summary.first_error = packet.error;
+      }
+      break;
+    }
+    ++summary.packets;
+    const Bytes& p = *packet.value;
+    const ByteSpan body(p.data() + rtde::kHeaderSize, p.size() - rtde::kHeaderSize);
+    if (p[2] == rtde::kDataPackage) {
+      Parsed<DataPackage> data = parseDataPackage(body, output);
+      data ? ++summary.data : (reject(data.error), 0);
+    } else if (p[2] == rtde::kTextMessage) {
+      Parsed<TextMessage> text = parseTextMessage(body);
+      text ? ++summary.text : (reject(text.error), 0);
+    } else if (p[2] == rtde::kControllerVersion) {
+      if (Parsed<ControllerVersion> v = parseControllerVersion(body); !v) reject(v.error);
+    } else if (p[2] == rtde::kOutputSetup || p[2] == rtde::kInputSetup) {
+      // names unknown here: check the list syntax only
+      if (body.empty()) reject("empty setup reply");
+      else if (Parsed<std::vector<std::string>> l = parseNameList(body.subspan(1)); !l)
+        reject(l.error);
+    } else if (p[2] == rtde::kProtocolVersion || p[2] == rtde::kStart || p[2] == rtde::kPause) {
+      if (Parsed<bool> a = parseAcceptedReply(body); !a) reject(a.error);
+    } else {
+      reject("unknown RTDE packet type " + std::to_string(p[2]));
+    }
+  }
+  return summary;
+}
+
+}  // namespace softafford::ur

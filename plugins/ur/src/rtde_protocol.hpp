@@ -143,3 +143,17 @@ Parsed<SetupRequest> parseInputSetupRequest(ByteSpan body);
 Parsed<std::vector<std::string>> parseNameList(ByteSpan text);
 
 }  // namespace softafford::ur
+
+namespace softafford::ur {
+/// What decoding a whole controller->client byte stream found (the fuzzing entry point):
+/// packets split, data packages decoded against `output`, text messages decoded.
+struct StreamSummary {
+  int packets = 0;      ///< complete packets
+  int data = 0;         ///< valid data packages
+  int text = 0;         ///< valid text messages
+  int rejected = 0;     ///< packets a decoder rejected
+  bool broken = false;  ///< a bad header ended the stream
+  std::string first_error;
+};
+StreamSummary decodeControllerStream(ByteSpan bytes, const Recipe& output);
+}  // namespace softafford::ur

@@ -36,6 +36,8 @@ class UrActuator final : public Actuator {
   /// The last commanded target TCP position, base frame (m).
   Eigen::Vector3d target() const;
   const ArmFrame& frame() const { return frame_; }
+  /// Packets the RTDE decoders rejected so far (each logged).
+  std::uint64_t rejectedPackets() const { return client_ ? client_->rejectedPackets() : 0; }
 
  private:
   ActuatorStatus health() const;

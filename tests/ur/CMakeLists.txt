@@ -1,0 +1,28 @@
+# The ur driver (issue 12): packet codec, frames and limits, the driver against the fake UR
+# controller (tests/fakes), and CLI runs against the fake.
+if(NOT TARGET softafford_fake_ur)
+  add_library(softafford_fake_ur STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../fakes/fake_ur_controller.cpp")
+  target_include_directories(softafford_fake_ur PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../fakes")
+  target_link_libraries(softafford_fake_ur PUBLIC softafford_ur_impl Threads::Threads)
+endif()
+
+include(GoogleTest)
+foreach(name ur_protocol_test ur_frames_test ur_actuator_test)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE softafford_ur_impl softafford_fake_ur softafford_core
+                        GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    UR_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus/rtde")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endforeach()
+
+add_executable(ur_run_test ur_run_test.cpp ../runtime/cli_runner.cpp)
+target_include_directories(ur_run_test PRIVATE ../runtime)
+target_link_libraries(ur_run_test PRIVATE softafford_fake_ur GTest::gtest_main yaml-cpp)
+target_compile_definitions(ur_run_test PRIVATE
+  SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
+  TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
+  UR_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
+add_dependencies(ur_run_test softafford softafford_plugin_ur softafford_plugin_test_sensor
+                 softafford_plugin_test_feature softafford_plugin_test_controller)
+gtest_discover_tests(ur_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)

@@ -1,0 +1,131 @@
+// `softafford run` with two ur arms against two fake UR controllers on 127.0.0.1: a
+// protective stop ends the run with status 3, the reason in summary.json, every arm stopped
+// and nothing lost from log.csv; SIGINT stops both fake arms through the core's watcher.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "cli_runner.hpp"
+#include "fake_ur_controller.hpp"
+
+namespace softafford {
+namespace {
+
+using fakes::FakeUrController;
+using fakes::FakeUrOptions;
+
+FakeUrOptions atRest(int protective_after = -1) {
+  FakeUrOptions o;
+  o.initial_pose = {0.45, -0.2, 0.3, 0.0, 3.14159, 0.0};  // both contacts, each in its base
+  o.protective_stop_after_updates = protective_after;
+  return o;
+}
+
+std::vector<std::string> runArgs(const FakeUrController& a, const FakeUrController& b,
+                                 const std::string& out) {
+  return {"run",
+          std::string(UR_CONFIG_DIR) + "/ur_bench.yaml",
+          "--out",
+          out,
+          "--plugin-path",
+          TEST_PLUGIN_DIR,
+          "--realtime",
+          "--set",
+          "actuators[0].rtde_port=" + std::to_string(a.rtdePort()),
+          "--set",
+          "actuators[0].script_port=" + std::to_string(a.scriptPort()),
+          "--set",
+          "actuators[1].rtde_port=" + std::to_string(b.rtdePort()),
+          "--set",
+          "actuators[1].script_port=" + std::to_string(b.scriptPort())};
+}
+
+int followUpdates(const FakeUrController& fake) {
+  int n = 0;
+  for (const auto& u : fake.updates()) n += u.mode == 1;
+  return n;
+}
+
+TEST(UrRun, AProtectiveStopEndsTheRunWithStatus3AndEveryArmStopped) {
+  FakeUrController arm0(atRest(20)), arm1(atRest());
+  const std::string out = test::freshDir("ur-protective") + "/run";
+  const test::CliResult r = test::runCli(runArgs(arm0, arm1, out), 120);
+  ASSERT_EQ(r.status, 3) << r.out << r.err;
+  const YAML::Node summary = test::readJson(out + "/summary.json");
+  const std::string reason = summary["stop_reason"].as<std::string>();
+  EXPECT_EQ(reason.rfind("fault: ur: ur 127.0.0.1:" + std::to_string(arm0.rtdePort()) +
+                             ": protective stop (safety_status_bits 0x4)",
+                         0),
+            0u)
+      << reason;
+  const int steps = summary["steps"].as<int>();
+  EXPECT_GE(steps, 20);  // the stop came with arm 0's 20th command
+  // Nothing lost: one log row per completed step, and each arm got exactly those commands.
+  EXPECT_EQ(test::lineCount(out + "/log.csv"), steps + 1);
+  EXPECT_EQ(followUpdates(arm0), steps);
+  EXPECT_EQ(followUpdates(arm1), steps);
+  ASSERT_TRUE(arm0.armStop());
+  EXPECT_EQ(arm0.armStop()->reason, "protective stop");
+  ASSERT_TRUE(arm1.armStop());
+  EXPECT_EQ(arm1.armStop()->reason, "stop command");  // the core stopped the other arm
+  // Arm 1 moved 0.5 mm along its base +y per step and stopped there.
+  EXPECT_NEAR(arm1.pose()[1], -0.2 + 0.0005 * steps, 1e-12);
+  EXPECT_EQ(arm1.updates().back().mode, 2);
+}
+
+TEST(UrRun, SigintStopsBothFakeArms) {
+  FakeUrController arm0(atRest()), arm1(atRest());
+  const std::string base = test::freshDir("ur-sigint");
+  const std::string out = base + "/run";
+  std::vector<std::string> args = runArgs(arm0, arm1, out);
+  args.insert(args.begin(), SOFTAFFORD_CLI);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!std::freopen((base + "/stdout").c_str(), "w", stdout) ||
+        !std::freopen((base + "/stderr").c_str(), "w", stderr))
+      _exit(126);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  const bool moving = arm0.waitFor([&] { return followUpdates(arm0) >= 10; }, 60.0);
+  const double signal_time = arm0.now();
+  kill(pid, SIGINT);
+  int status = 0;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (waitpid(pid, &status, WNOHANG) != pid) {
+    if (std::chrono::steady_clock::now() > give_up) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_TRUE(moving) << test::readFile(base + "/stderr");
+  ASSERT_TRUE(WIFEXITED(status)) << status;
+  EXPECT_EQ(WEXITSTATUS(status), 130) << test::readFile(base + "/stderr");
+  EXPECT_EQ(test::readJson(out + "/summary.json")["stop_reason"].as<std::string>(),
+            "interrupted");
+  for (const FakeUrController* arm : {&arm0, &arm1}) {
+    ASSERT_TRUE(arm->armStop());
+    EXPECT_EQ(arm->armStop()->reason, "stop command");
+    EXPECT_GE(arm->armStop()->time, signal_time);
+    // Stopped where the last follow command put it; nothing moved it after the stop.
+    const auto updates = arm->updates();
+    double last_follow_y = 0;
+    for (const auto& u : updates)
+      if (u.mode == 1) last_follow_y = u.target[1];
+    EXPECT_NEAR(arm->pose()[1], last_follow_y, 1e-15);
+    std::printf("signal -> fake arm stopped: %.3f ms (fake clock)\n",
+                (arm->armStop()->time - signal_time) * 1e3);
+  }
+}
+
+}  // namespace
+}  // namespace softafford
