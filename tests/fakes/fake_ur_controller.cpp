@@ -64,11 +64,11 @@ void putU32(ur::Bytes& out, std::uint32_t v) {
 /// The real type of an RTDE field name, or nullopt (NOT_FOUND).
 std::optional<std::string> fieldType(const std::string& name) {
   static const std::pair<const char*, const char*> kFixed[] = {
-      {"timestamp", "DOUBLE"},          {"actual_TCP_pose", "VECTOR6D"},
-      {"target_TCP_pose", "VECTOR6D"},  {"actual_q", "VECTOR6D"},
-      {"robot_mode", "INT32"},          {"safety_mode", "INT32"},
-      {"safety_status", "INT32"},       {"safety_status_bits", "UINT32"},
-      {"runtime_state", "UINT32"},      {"robot_status_bits", "UINT32"},
+      {"timestamp", "DOUBLE"},         {"actual_TCP_pose", "VECTOR6D"},
+      {"target_TCP_pose", "VECTOR6D"}, {"actual_q", "VECTOR6D"},
+      {"robot_mode", "INT32"},         {"safety_mode", "INT32"},
+      {"safety_status", "INT32"},      {"safety_status_bits", "UINT32"},
+      {"runtime_state", "UINT32"},     {"robot_status_bits", "UINT32"},
       {"speed_scaling", "DOUBLE"}};
   for (const auto& [n, t] : kFixed)
     if (name == n) return std::string(t);
@@ -184,7 +184,11 @@ void FakeUrController::stepArm(double t) {
 void FakeUrController::rtdeLoop() {
   while (!quit_) {
     const int fd = acceptWithin(rtde_listen_, 10);
-    if (fd < 0) continue;
+    if (fd < 0) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stepArm(now());  // no client: the watchdog still runs
+      continue;
+    }
     const int one = 1;
     setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof(one));
     serveRtde(fd);
@@ -291,7 +295,8 @@ void FakeUrController::handleRequest(int fd, const ur::Bytes& packet) {
     if (!request) return reply({0});
     std::lock_guard<std::mutex> lock(mutex_);
     output_names_ = request.value->names;
-    rate_hz_ = std::min(request.value->frequency_hz, options_.controller_major >= 5 ? 500.0 : 125.0);
+    rate_hz_ =
+        std::min(request.value->frequency_hz, options_.controller_major >= 5 ? 500.0 : 125.0);
     const ur::Bytes b = typeList(1, output_names_, &output_recipe_);
     reply(b);
   } else if (type == ur::rtde::kInputSetup) {

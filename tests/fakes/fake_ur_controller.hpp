@@ -44,10 +44,10 @@ struct InputUpdate {
 
 /// Why and when the arm stopped.
 struct ArmStop {
-  std::string reason;               ///< "watchdog", "stop command", "protective stop"
-  double time = 0.0;                ///< fake clock, s (watchdog: last_update + W)
-  double last_update_time = 0.0;    ///< of the last heartbeat change before the stop
-  double detected_time = 0.0;       ///< fake clock when the fake noticed
+  std::string reason;             ///< "watchdog", "stop command", "protective stop"
+  double time = 0.0;              ///< fake clock, s (watchdog: last_update + W)
+  double last_update_time = 0.0;  ///< of the last heartbeat change before the stop
+  double detected_time = 0.0;     ///< fake clock when the fake noticed
 };
 
 class FakeUrController {
@@ -63,8 +63,8 @@ class FakeUrController {
   double now() const;
 
   // Fault injection.
-  void disconnect();          ///< closes the RTDE connection now
-  void stall(bool on);        ///< stops (true) or resumes sending state packages
+  void disconnect();                ///< closes the RTDE connection now
+  void stall(bool on);              ///< stops (true) or resumes sending state packages
   void injectRaw(ur::Bytes bytes);  ///< raw bytes sent on the RTDE stream before the next state
   void protectiveStop();
 

@@ -13,9 +13,8 @@
 
 namespace softafford::test {
 
-CliResult runCli(const std::vector<std::string>& args, int timeout_s) {
-  const std::string dir = freshDir("cli");
-  const std::string out_path = dir + "/stdout", err_path = dir + "/stderr";
+int startCli(const std::vector<std::string>& args, const std::string& out_path,
+             const std::string& err_path) {
   pid_t pid = fork();
   if (pid == 0) {
     int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -31,7 +30,10 @@ CliResult runCli(const std::vector<std::string>& args, int timeout_s) {
     execv(exe.c_str(), argv.data());
     _exit(127);
   }
-  CliResult result;
+  return pid;
+}
+
+int waitCli(int pid, int timeout_s) {
   int status = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
   for (;;) {
@@ -44,7 +46,14 @@ CliResult runCli(const std::vector<std::string>& args, int timeout_s) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+CliResult runCli(const std::vector<std::string>& args, int timeout_s) {
+  const std::string dir = freshDir("cli");
+  const std::string out_path = dir + "/stdout", err_path = dir + "/stderr";
+  CliResult result;
+  result.status = waitCli(startCli(args, out_path, err_path), timeout_s);
   result.out = readFile(out_path);
   result.err = readFile(err_path);
   return result;

@@ -15,6 +15,12 @@ struct CliResult {
 
 /// Runs `softafford ARGS...` (no shell; arguments passed as is), with a time limit.
 CliResult runCli(const std::vector<std::string>& args, int timeout_s = 120);
+/// Starts `softafford ARGS...` in the background, stdout and stderr to the given files;
+/// returns its pid (for tests that signal it).
+int startCli(const std::vector<std::string>& args, const std::string& out_path,
+             const std::string& err_path);
+/// Waits for `pid` at most `timeout_s` (then SIGKILLs it); its exit status (128 + signal).
+int waitCli(int pid, int timeout_s);
 /// A fresh empty directory under the test temp dir.
 std::string freshDir(const std::string& name);
 std::string readFile(const std::string& path);

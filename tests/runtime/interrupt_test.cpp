@@ -49,27 +49,10 @@ InterruptedRun interruptBlockedStep(int signal) {
   r.dir = base + "/run";
   r.record = base + "/world.txt";
   const std::string out = base + "/stdout", err = base + "/stderr";
-  std::vector<std::string> args = {SOFTAFFORD_CLI,
-                                   "run",
-                                   std::string(TEST_CONFIG_DIR) + "/toy_model_based.yaml",
-                                   "--out",
-                                   r.dir,
-                                   "--plugin-path",
-                                   TEST_PLUGIN_DIR,
-                                   "--set",
-                                   "world.block_at_step=3",
-                                   "--set",
-                                   "world.record=" + r.record};
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!std::freopen(out.c_str(), "w", stdout) || !std::freopen(err.c_str(), "w", stderr))
-      _exit(126);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
+  const int pid = test::startCli({"run", std::string(TEST_CONFIG_DIR) + "/toy_model_based.yaml",
+                                  "--out", r.dir, "--plugin-path", TEST_PLUGIN_DIR, "--set",
+                                  "world.block_at_step=3", "--set", "world.record=" + r.record},
+                                 out, err);
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (test::readFile(r.record).find("blocked") == std::string::npos &&
          std::chrono::steady_clock::now() < give_up)

@@ -16,6 +16,10 @@ foreach(name ur_protocol_test ur_frames_test ur_actuator_test)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endforeach()
 
+# CLI runs need the runtime group's test plugins (built first: folders are added in order).
+if(NOT TARGET softafford_plugin_test_sensor)
+  return()
+endif()
 add_executable(ur_run_test ur_run_test.cpp ../runtime/cli_runner.cpp)
 target_include_directories(ur_run_test PRIVATE ../runtime)
 target_link_libraries(ur_run_test PRIVATE softafford_fake_ur GTest::gtest_main yaml-cpp)

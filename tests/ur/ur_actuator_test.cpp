@@ -95,8 +95,8 @@ TEST(UrDriver, CommandsReachTheFakeArmInItsBaseFrame) {
   EXPECT_NEAR(pose[0], 0.449, 1e-12);
   EXPECT_NEAR(pose[1], -0.198, 1e-12);
   // The tool position read back over RTDE, in the tissue frame: (0.002, 0.051).
-  ASSERT_TRUE(fake.waitFor(
-      [&] { return std::abs(arm->toolPositions()[0] - 0.002) < 1e-12; }, 10.0));
+  ASSERT_TRUE(
+      fake.waitFor([&] { return std::abs(arm->toolPositions()[0] - 0.002) < 1e-12; }, 10.0));
   EXPECT_NEAR(arm->toolPositions()[1], 0.051, 1e-12);
   EXPECT_TRUE(arm->status().ok);
   EXPECT_FALSE(fake.armStop());
@@ -115,7 +115,7 @@ TEST(UrDriver, ACommandOutsideTheLimitsIsRefusedAndStopsTheArm) {
   ASSERT_TRUE(waitForBeat(fake, 3));
   const auto updates = fake.updates();
   ASSERT_EQ(updates.size(), 3u);
-  EXPECT_EQ(updates[2].mode, 2);                          // stop, not a move
+  EXPECT_EQ(updates[2].mode, 2);                            // stop, not a move
   EXPECT_NEAR(updates[2].target[1], -0.2 + 0.0005, 1e-15);  // the last accepted target
   ASSERT_TRUE(fake.armStop());
   EXPECT_EQ(fake.armStop()->reason, "stop command");

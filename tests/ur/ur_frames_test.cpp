@@ -74,8 +74,7 @@ TEST(MotionLimits, EachLimitRefusesAndNamesItself) {
   ASSERT_TRUE(why);
   EXPECT_NE(why->find("max_speed"), std::string::npos) << *why;
   // Reversing 0.04 m/s to -0.04 m/s in one step: 8 m/s^2 > 5.
-  why = checkMotion(l, from, from - Eigen::Vector3d(0.0004, 0, 0), Eigen::Vector3d(0.04, 0, 0),
-                    dt);
+  why = checkMotion(l, from, from - Eigen::Vector3d(0.0004, 0, 0), Eigen::Vector3d(0.04, 0, 0), dt);
   ASSERT_TRUE(why);
   EXPECT_NE(why->find("acceleration 8 m/s^2"), std::string::npos) << *why;
   const Eigen::Vector3d edge(0.9996, 0.5, 0.5);

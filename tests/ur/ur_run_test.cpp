@@ -3,8 +3,6 @@
 // and nothing lost from log.csv; SIGINT stops both fake arms through the core's watcher.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <thread>
@@ -81,37 +79,14 @@ TEST(UrRun, SigintStopsBothFakeArms) {
   FakeUrController arm0(atRest()), arm1(atRest());
   const std::string base = test::freshDir("ur-sigint");
   const std::string out = base + "/run";
-  std::vector<std::string> args = runArgs(arm0, arm1, out);
-  args.insert(args.begin(), SOFTAFFORD_CLI);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!std::freopen((base + "/stdout").c_str(), "w", stdout) ||
-        !std::freopen((base + "/stderr").c_str(), "w", stderr))
-      _exit(126);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
+  const int pid = test::startCli(runArgs(arm0, arm1, out), base + "/stdout", base + "/stderr");
   const bool moving = arm0.waitFor([&] { return followUpdates(arm0) >= 10; }, 60.0);
   const double signal_time = arm0.now();
   kill(pid, SIGINT);
-  int status = 0;
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (waitpid(pid, &status, WNOHANG) != pid) {
-    if (std::chrono::steady_clock::now() > give_up) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  const int status = test::waitCli(pid, 60);
   ASSERT_TRUE(moving) << test::readFile(base + "/stderr");
-  ASSERT_TRUE(WIFEXITED(status)) << status;
-  EXPECT_EQ(WEXITSTATUS(status), 130) << test::readFile(base + "/stderr");
-  EXPECT_EQ(test::readJson(out + "/summary.json")["stop_reason"].as<std::string>(),
-            "interrupted");
+  EXPECT_EQ(status, 130) << test::readFile(base + "/stderr");
+  EXPECT_EQ(test::readJson(out + "/summary.json")["stop_reason"].as<std::string>(), "interrupted");
   for (const FakeUrController* arm : {&arm0, &arm1}) {
     ASSERT_TRUE(arm->armStop());
     EXPECT_EQ(arm->armStop()->reason, "stop command");
@@ -124,6 +99,58 @@ TEST(UrRun, SigintStopsBothFakeArms) {
     EXPECT_NEAR(arm->pose()[1], last_follow_y, 1e-15);
     std::printf("signal -> fake arm stopped: %.3f ms (fake clock)\n",
                 (arm->armStop()->time - signal_time) * 1e3);
+  }
+}
+
+}  // namespace
+}  // namespace softafford
+
+namespace softafford {
+namespace {
+
+TEST(UrRun, ALostConnectionEndsTheRunWithStatus3AndNothingLost) {
+  FakeUrController arm0(atRest()), arm1(atRest());
+  const std::string out = test::freshDir("ur-lost") + "/run";
+  std::thread cut([&] {
+    if (arm1.waitFor([&] { return followUpdates(arm1) >= 10; }, 60.0)) arm1.disconnect();
+  });
+  const test::CliResult r = test::runCli(runArgs(arm0, arm1, out), 120);
+  cut.join();
+  ASSERT_EQ(r.status, 3) << r.out << r.err;
+  const YAML::Node summary = test::readJson(out + "/summary.json");
+  const std::string reason = summary["stop_reason"].as<std::string>();
+  EXPECT_NE(
+      reason.find("ur 127.0.0.1:" + std::to_string(arm1.rtdePort()) + ": RTDE connection lost"),
+      std::string::npos)
+      << reason;
+  const int steps = summary["steps"].as<int>();
+  EXPECT_GE(steps, 10);
+  EXPECT_EQ(test::lineCount(out + "/log.csv"), steps + 1);
+  // Arm 0 is commanded before arm 1 in each step: it also got the failing step's command.
+  EXPECT_EQ(followUpdates(arm0), steps + 1);
+  ASSERT_TRUE(arm0.armStop());
+  EXPECT_EQ(arm0.armStop()->reason, "stop command");
+}
+
+TEST(UrRun, AKilledProcessIsStoppedByTheProgramsWatchdog) {
+  FakeUrController arm0(atRest()), arm1(atRest());
+  const std::string base = test::freshDir("ur-kill");
+  const int pid =
+      test::startCli(runArgs(arm0, arm1, base + "/run"), base + "/stdout", base + "/stderr");
+  const bool moving = arm0.waitFor([&] { return followUpdates(arm0) >= 10; }, 60.0);
+  kill(pid, SIGKILL);  // no stop(), no pause: only the program's watchdog is left
+  EXPECT_EQ(test::waitCli(pid, 60), 128 + SIGKILL);
+  ASSERT_TRUE(moving) << test::readFile(base + "/stderr");
+  for (const FakeUrController* arm : {&arm0, &arm1}) {
+    ASSERT_TRUE(arm->waitFor([&] { return arm->armStop().has_value(); }, 30.0));
+    const fakes::ArmStop stop = *arm->armStop();
+    EXPECT_EQ(stop.reason, "watchdog");
+    const auto updates = arm->updates();
+    ASSERT_FALSE(updates.empty());
+    EXPECT_EQ(updates.back().mode, 1);                             // never told to stop
+    EXPECT_DOUBLE_EQ(stop.last_update_time, updates.back().time);  // the last command
+    EXPECT_NEAR(stop.time - stop.last_update_time, 0.2, 1e-9);     // W of the program
+    EXPECT_NEAR(arm->pose()[1], updates.back().target[1], 1e-15);
   }
 }
 

@@ -402,7 +402,8 @@ StreamSummary decodeControllerStream(ByteSpan bytes, const Recipe& output) {
       if (Parsed<ControllerVersion> v = parseControllerVersion(body); !v) reject(v.error);
     } else if (p[2] == rtde::kOutputSetup || p[2] == rtde::kInputSetup) {
       // names unknown here: check the list syntax only
-      if (body.empty()) reject("empty setup reply");
+      if (body.empty())
+        reject("empty setup reply");
       else if (Parsed<std::vector<std::string>> l = parseNameList(body.subspan(1)); !l)
         reject(l.error);
     } else if (p[2] == rtde::kProtocolVersion || p[2] == rtde::kStart || p[2] == rtde::kPause) {

@@ -180,7 +180,11 @@ ActuatorStatus UrActuator::command(const Vector& displacement) {
   }
   velocity_ = (to - target_) / context_.dt;
   target_ = to;
-  if (!sendLocked(FollowMode::Follow)) return health();
+  if (!sendLocked(FollowMode::Follow)) {
+    ActuatorStatus h = health();
+    if (h.ok) h = {false, label_ + ": the command could not be sent"};
+    return h;
+  }
   return {};
 }
 
