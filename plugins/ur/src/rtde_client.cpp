@@ -274,37 +274,35 @@ bool RtdeClient::send(const std::vector<FieldValue>& values) noexcept {
     Bytes packet = encodeDataPackage(input_.id, input_.types, values);
     Impl& m = *impl_;
     asio::post(m.io, [this, packet = std::move(packet)]() mutable {
-      Impl& m = *impl_;
-      m.writes.push_back(std::move(packet));
-      if (m.writing) return;
-      std::shared_ptr<std::function<void()>> next = std::make_shared<std::function<void()>>();
-      *next = [this, next] {
-        Impl& m = *impl_;
-        if (m.writes.empty()) {
-          m.writing = false;
-          return;
-        }
-        m.writing = true;
-        asio::async_write(m.socket, asio::buffer(m.writes.front()),
-                          [this, next](const asio::error_code& ec, std::size_t) {
-                            Impl& m = *impl_;
-                            m.writes.pop_front();
-                            if (ec) {
-                              m.writing = false;
-                              m.writes.clear();
-                              if (ec != asio::error::operation_aborted)
-                                setFault("RTDE connection lost while sending: " + ec.message());
-                              return;
-                            }
-                            (*next)();
-                          });
-      };
-      (*next)();
+      impl_->writes.push_back(std::move(packet));
+      if (!impl_->writing) writeNext();
     });
     return !fault();
   } catch (...) {
     return false;
   }
+}
+
+void RtdeClient::writeNext() {
+  Impl& m = *impl_;
+  if (m.writes.empty()) {
+    m.writing = false;
+    return;
+  }
+  m.writing = true;
+  asio::async_write(m.socket, asio::buffer(m.writes.front()),
+                    [this](const asio::error_code& ec, std::size_t) {
+                      Impl& m = *impl_;
+                      m.writes.pop_front();
+                      if (ec) {
+                        m.writing = false;
+                        m.writes.clear();
+                        if (ec != asio::error::operation_aborted)
+                          setFault("RTDE connection lost while sending: " + ec.message());
+                        return;
+                      }
+                      writeNext();
+                    });
 }
 
 void RtdeClient::close() noexcept {

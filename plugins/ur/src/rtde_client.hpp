@@ -71,6 +71,7 @@ class RtdeClient {
  private:
   struct Impl;
   void readLoop();
+  void writeNext();  // on the I/O thread: sends the queued packets in order
   void setFault(const std::string& why);
   void handlePacket(const Bytes& packet);
 
