@@ -162,16 +162,19 @@ RunResult runPipeline(Pipeline& p, const RunOptions& options, Logger& logger) {
     result.stop_reason = "interrupted";
   };
 
-  // The sensor first: when it cannot be reached (RuntimeFault), no actuator was enabled.
-  p.sensor->start();
-  for (auto& binding : p.actuators) binding.actuator->start();
   // Stops the actuators within milliseconds of an interrupt, even inside a long step; the
   // control thread unwinds at its solvers' next check (softafford/interrupt.hpp).
   std::optional<InterruptWatcher> watcher(std::in_place, [&p] { stopActuators(p); });
-  clock->start();
-  const auto loop_start = Clock::now();
+  auto loop_start = Clock::now();
   int step = 0;
   try {
+    // The sensor first: when it cannot be reached (RuntimeFault), no actuator was enabled.
+    // A start that fails is a fault like any other: every actuator is stopped and the
+    // summary says why.
+    p.sensor->start();
+    for (auto& binding : p.actuators) binding.actuator->start();
+    clock->start();
+    loop_start = Clock::now();
     // Frame 0: the world before any action (the targets are not known yet).
     if (frames_every > 0 && p.world) p.world->writeFrame(frames_dir, 0, 0.0, Vector());
     for (step = 0;; ++step) {

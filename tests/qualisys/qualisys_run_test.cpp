@@ -94,7 +94,14 @@ TEST(QualisysRun, AnUnreachableServerEndsTheRunWithStatus3BeforeAnyCommand) {
   EXPECT_NE(r.err.find("qualisys: connecting to 127.0.0.1:" + std::to_string(port)),
             std::string::npos)
       << r.err;
-  EXPECT_TRUE(lines(dir + "/record.txt").empty());  // no actuator was commanded
+  // No actuator was commanded (a start fault stops them all, which the record shows), and
+  // the summary says why the run ended.
+  for (const std::string& line : lines(dir + "/record.txt"))
+    EXPECT_EQ(line.rfind("stop", 0), 0u) << line;
+  const YAML::Node summary = test::readJson(dir + "/summary.json");
+  EXPECT_EQ(summary["steps"].as<int>(), 0);
+  EXPECT_NE(summary["stop_reason"].as<std::string>().find("fault: qualisys: connecting to"),
+            std::string::npos);
 }
 
 }  // namespace
