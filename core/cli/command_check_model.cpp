@@ -79,6 +79,7 @@ int commandCheckModel(int argc, char** argv) {
     const Value& root = config.root;
     if (!root.has("model")) throw root.error("check-model needs a `model:` section", "pipeline");
     registry.context().dt = root.getReal("dt");
+    registry.context().dt_entry = root.at("dt");
     registry.context().seed = static_cast<std::uint64_t>(root.getInt("seed"));
     registry.context().config_dir = config.base_dir;
     auto model = registry.create<DeformationModel>(root.at("model"), PluginKind::DeformationModel);

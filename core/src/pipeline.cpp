@@ -139,6 +139,7 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
   p.dt = root.getReal("dt");
   p.max_steps = static_cast<int>(root.getInt("max_steps"));
   registry.context().dt = p.dt;
+  registry.context().dt_entry = root.at("dt");
   registry.context().seed = static_cast<std::uint64_t>(root.getInt("seed"));
   registry.context().config_dir = p.config.base_dir;
 

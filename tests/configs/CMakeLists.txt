@@ -104,7 +104,7 @@ softafford_config_error(pd_dt_impossible "${pretension}"
   "--set #1:1:10: error: model.dt (pd): this model's step matrix M/dt^2 + L cannot be factorised"
   --set model.dt=1e308)
 softafford_config_error(pd_pipeline_dt_impossible "${pretension}"
-  "pretension_jt.yaml:33:3: error: model (pd): this model's step matrix M/dt^2 + L cannot be factorised (matrix is not positive definite"
+  "--set #1:1:4: error: dt (pd): this model's step matrix M/dt^2 + L cannot be factorised (matrix is not positive definite"
   --set dt=1e308)
 softafford_config_error(pd_mesh_scale_impossible "${liver}"
   "--set #1:1:18: error: model.mesh.scale (pd): this model's step matrix M/dt^2 + L cannot be factorised"

@@ -37,7 +37,7 @@ PdModel::PdModel(const Value& params, const PluginContext& context)
   } catch (const MeshError& e) {
     throw params.errorAt("mesh", e.what(), name_);
   } catch (const StepMatrixError& e) {
-    throw stepMatrixConfigError(params, mesh_, settings_, e, name_);
+    throw stepMatrixConfigError(params, context.dt_entry, mesh_, settings_, e, name_);
   }
 }
 

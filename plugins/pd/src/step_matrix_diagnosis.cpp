@@ -14,7 +14,7 @@ struct Suspect {
   double value;       ///< in SI units
   double low, high;   ///< a physically plausible range, SI
   const Value* host;  ///< the map holding the key (null: anchor at the model)
-  const char* key;    ///< the key in `host`
+  const char* key;    ///< the key in `host` (null: `host` is the value itself)
 
   /// Decades outside [low, high] (0 inside; infinite for 0 or non-finite values).
   double decadesOut() const {
@@ -34,8 +34,9 @@ double elementSize(const Mesh& mesh) {
 
 }  // namespace
 
-ConfigError stepMatrixConfigError(const Value& params, const Mesh& mesh, const PdSettings& settings,
-                                  const StepMatrixError& failure, const std::string& plugin) {
+ConfigError stepMatrixConfigError(const Value& params, const Value& pipeline_dt, const Mesh& mesh,
+                                  const PdSettings& settings, const StepMatrixError& failure,
+                                  const std::string& plugin) {
   const Value* mesh_section = params.find("mesh");
   const char* mesh_key = "mesh";
   const Value* mesh_host = &params;
@@ -49,8 +50,10 @@ ConfigError stepMatrixConfigError(const Value& params, const Mesh& mesh, const P
   }
   const std::vector<Suspect> suspects = {
       {"density", settings.material.density, 1e-2, 1e5, &params, "density"},
-      {params.has("dt") ? "dt" : "dt (the pipeline's control period: this model has no dt)",
-       settings.dt, 1e-9, 1e3, params.has("dt") ? &params : nullptr, "dt"},
+      params.has("dt")
+          ? Suspect{"dt", settings.dt, 1e-9, 1e3, &params, "dt"}
+          : Suspect{"dt (the pipeline's control period: this model has no dt)", settings.dt, 1e-9,
+                    1e3, pipeline_dt.location().line > 0 ? &pipeline_dt : nullptr, nullptr},
       {"the mesh's element size", elementSize(mesh), 1e-7, 1e3, mesh_host, mesh_key},
       {"youngs_modulus", settings.material.youngs_modulus, 1e-3, 1e12, &params, "youngs_modulus"},
   };
@@ -76,6 +79,7 @@ ConfigError stepMatrixConfigError(const Value& params, const Mesh& mesh, const P
            "youngs_modulus), so the combination is to blame: fix nodes (`fixed`), or raise "
            "density or lower dt";
   }
+  if (worst && worst->host && !worst->key) return worst->host->error(msg.str(), plugin);
   if (worst && worst->host) return worst->host->errorAt(worst->key, msg.str(), plugin);
   return params.error(msg.str(), plugin);
 }

@@ -13,7 +13,8 @@ namespace softafford::pd {
 /// and stiffness scales, and is anchored at the value furthest outside its physical range
 /// (density, dt, the mesh's element size, youngs_modulus), or at the model's mesh when every
 /// value is plausible (the combination is then to blame, and the message says so).
-ConfigError stepMatrixConfigError(const Value& params, const Mesh& mesh, const PdSettings& settings,
-                                  const StepMatrixError& failure, const std::string& plugin);
+ConfigError stepMatrixConfigError(const Value& params, const Value& pipeline_dt, const Mesh& mesh,
+                                  const PdSettings& settings, const StepMatrixError& failure,
+                                  const std::string& plugin);
 
 }  // namespace softafford::pd

@@ -31,7 +31,11 @@ class PluginFactory {
 
 /// Run-wide facts given to every factory.
 struct PluginContext {
-  double dt = 0.01;                  ///< control period of the pipeline, s
+  double dt = 0.01;  ///< control period of the pipeline, s
+  /// The pipeline's `dt` entry as written (its FILE:LINE:COL), so that a plugin which takes
+  /// its time step from `dt` can report an impossible one there: `dt_entry.error(...)`.
+  /// Empty (no location) in bare unit tests.
+  Value dt_entry;
   std::uint64_t seed = 0;            ///< the pipeline's seed; derive all randomness from it
   std::string config_dir;            ///< folder of the pipeline file (for relative paths)
   std::string plugin_name;           ///< the name this plugin was loaded as
