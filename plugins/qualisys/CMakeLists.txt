@@ -15,12 +15,11 @@ target_include_directories(softafford_qualisys_impl PUBLIC src PRIVATE ${ASIO_IN
 target_compile_definitions(softafford_qualisys_impl PRIVATE ASIO_STANDALONE ASIO_NO_DEPRECATED)
 softafford_add_plugin(qualisys SOURCES src/plugin.cpp LIBRARIES softafford_qualisys_impl)
 
-# libFuzzer target for the parsers (clang only): cmake -DSOFTAFFORD_FUZZ=ON
-# -DCMAKE_CXX_COMPILER=clang++, then build/bin/fuzz_qtm_packet -max_total_time=60.
-option(SOFTAFFORD_FUZZ "build the libFuzzer targets (clang)" OFF)
-if(SOFTAFFORD_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  add_executable(fuzz_qtm_packet fuzz/fuzz_qtm_packet.cpp src/qtm_packet.cpp src/qtm_labels.cpp)
-  target_include_directories(fuzz_qtm_packet PRIVATE src)
-  target_compile_options(fuzz_qtm_packet PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(fuzz_qtm_packet PRIVATE -fsanitize=fuzzer,address,undefined)
+# libFuzzer target for the parsers: built in the project's fuzz configuration
+# (-DSOFTAFFORD_FUZZ=ON with clang, top-level CMakeLists.txt), then
+# build-fuzz/bin/fuzz_qtm_packet -max_total_time=60.
+if(SOFTAFFORD_FUZZ)
+  add_executable(fuzz_qtm_packet fuzz/fuzz_qtm_packet.cpp)
+  target_link_options(fuzz_qtm_packet PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_qtm_packet PRIVATE softafford_qualisys_parser)
 endif()
