@@ -81,13 +81,16 @@ TEST(UrRun, SigintStopsBothFakeArms) {
   const std::string out = base + "/run";
   const int pid = test::startCli(runArgs(arm0, arm1, out), base + "/stdout", base + "/stderr");
   const bool moving = arm0.waitFor([&] { return followUpdates(arm0) >= 10; }, 60.0);
-  const double signal_time = arm0.now();
+  // Each fake has its own clock (started at its construction): read both at the signal.
+  const double signal_time0 = arm0.now();
+  const double signal_time1 = arm1.now();
   kill(pid, SIGINT);
   const int status = test::waitCli(pid, 60);
   ASSERT_TRUE(moving) << test::readFile(base + "/stderr");
   EXPECT_EQ(status, 130) << test::readFile(base + "/stderr");
   EXPECT_EQ(test::readJson(out + "/summary.json")["stop_reason"].as<std::string>(), "interrupted");
   for (const FakeUrController* arm : {&arm0, &arm1}) {
+    const double signal_time = arm == &arm0 ? signal_time0 : signal_time1;
     ASSERT_TRUE(arm->armStop());
     EXPECT_EQ(arm->armStop()->reason, "stop command");
     EXPECT_GE(arm->armStop()->time, signal_time);
