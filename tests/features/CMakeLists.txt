@@ -1,10 +1,7 @@
-# Feature plugins (distance, angle, multi_point), the core's FeatureStack and the SDK's
-# Jacobian checker. The FeatureStack source is compiled in directly so that these tests do
-# not depend on the rest of the core.
+# The core's FeatureStack (on the three feature plugins) and the SDK's Jacobian checker; each
+# feature plugin's own tests are in plugins/NAME/tests. The FeatureStack source is compiled in
+# directly so that these tests do not depend on the rest of the core.
 add_executable(softafford_features_test
-  distance_test.cpp
-  angle_test.cpp
-  multi_point_test.cpp
   feature_stack_test.cpp
   jacobian_check_test.cpp
   ${PROJECT_SOURCE_DIR}/core/src/feature_stack.cpp)

@@ -1,8 +1,8 @@
 # The ur driver (issue 12): packet codec, frames and limits, the driver against the fake UR
-# controller (tests/fakes), and CLI runs against the fake.
+# controller (fake_ur_controller.*, here), and CLI runs against the fake.
 if(NOT TARGET softafford_fake_ur)
-  add_library(softafford_fake_ur STATIC "${CMAKE_CURRENT_SOURCE_DIR}/../fakes/fake_ur_controller.cpp")
-  target_include_directories(softafford_fake_ur PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../fakes")
+  add_library(softafford_fake_ur STATIC fake_ur_controller.cpp)
+  target_include_directories(softafford_fake_ur PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(softafford_fake_ur PUBLIC softafford_ur_impl Threads::Threads)
 endif()
 
@@ -16,12 +16,13 @@ foreach(name ur_protocol_test ur_frames_test ur_actuator_test)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endforeach()
 
-# CLI runs need the runtime group's test plugins (built first: folders are added in order).
+# CLI runs need the runtime group's test plugins (tests/CMakeLists.txt adds tests/runtime
+# before the plugins' tests).
 if(NOT TARGET softafford_plugin_test_sensor)
   return()
 endif()
-add_executable(ur_run_test ur_run_test.cpp ../runtime/cli_runner.cpp)
-target_include_directories(ur_run_test PRIVATE ../runtime)
+add_executable(ur_run_test ur_run_test.cpp "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
+target_include_directories(ur_run_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
 target_link_libraries(ur_run_test PRIVATE softafford_fake_ur GTest::gtest_main yaml-cpp)
 target_compile_definitions(ur_run_test PRIVATE
   SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"

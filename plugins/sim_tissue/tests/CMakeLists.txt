@@ -1,4 +1,5 @@
-# Simulated world (sim_tissue), the SDK's VTK writer and the jacobian_transpose controller.
+# The simulated world (sim_tissue). The ctest names keep the prefix "sim." of the former
+# tests/sim group.
 include(GoogleTest)
 
 add_executable(sim_marker_stream_test marker_stream_test.cpp)
@@ -9,20 +10,11 @@ add_executable(sim_grasp_test grasp_test.cpp)
 target_link_libraries(sim_grasp_test PRIVATE softafford_sim_tissue_impl GTest::gtest_main)
 gtest_discover_tests(sim_grasp_test TEST_PREFIX "sim.")
 
-add_executable(sim_vtk_writer_test vtk_writer_test.cpp)
-target_link_libraries(sim_vtk_writer_test PRIVATE SoftAfford::sdk GTest::gtest_main)
-gtest_discover_tests(sim_vtk_writer_test TEST_PREFIX "sim.")
-
 # These run on the pd model (plugins/pd).
 add_executable(sim_tissue_world_test sim_tissue_world_test.cpp)
 target_link_libraries(sim_tissue_world_test PRIVATE softafford_sim_tissue_impl softafford_pd_impl
-                      GTest::gtest_main)
+                      softafford_test_support GTest::gtest_main)
 gtest_discover_tests(sim_tissue_world_test TEST_PREFIX "sim.")
-
-add_executable(sim_jacobian_transpose_test jacobian_transpose_test.cpp)
-target_link_libraries(sim_jacobian_transpose_test PRIVATE softafford_jacobian_transpose_impl
-                      softafford_pd_impl GTest::gtest_main)
-gtest_discover_tests(sim_jacobian_transpose_test TEST_PREFIX "sim.")
 
 # The pre-tension pipeline's full run: tests/configs/pipeline_outcome_test.cpp.
 

@@ -1,10 +1,10 @@
 # The qualisys sensor plugin: its packet and label parsers (a malformed-packet corpus), and
-# the source against the fake QTM server of tests/fakes on 127.0.0.1.
+# the source against the fake QTM server (fake_qtm.*, here) on 127.0.0.1.
 include(GoogleTest)
 find_package(Threads REQUIRED)
 
-add_library(softafford_fake_qtm STATIC ../fakes/fake_qtm.cpp)
-target_include_directories(softafford_fake_qtm PUBLIC ../fakes)
+add_library(softafford_fake_qtm STATIC fake_qtm.cpp)
+target_include_directories(softafford_fake_qtm PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(softafford_fake_qtm PUBLIC Threads::Threads)
 
 add_executable(qualisys_parser_test qtm_packet_test.cpp qtm_labels_test.cpp)
@@ -20,10 +20,11 @@ gtest_discover_tests(qualisys_source_test TEST_PREFIX "qualisys." DISCOVERY_TIME
 
 # End to end: the CLI with the qualisys plugin and the runtime tests' actuator/feature/
 # controller plugins, against the fake.
-# (tests/runtime, which builds those plugins, comes later in the sort: test the group list.)
-if(TARGET softafford AND (NOT SOFTAFFORD_TEST_GROUPS OR "runtime" IN_LIST SOFTAFFORD_TEST_GROUPS))
-  add_executable(qualisys_run_test qualisys_run_test.cpp ../runtime/cli_runner.cpp)
-  target_include_directories(qualisys_run_test PRIVATE ../runtime)
+# (tests/runtime builds those plugins; tests/CMakeLists.txt adds it before the plugins' tests.)
+if(TARGET softafford AND TARGET softafford_plugin_test_actuator)
+  add_executable(qualisys_run_test qualisys_run_test.cpp
+                 "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
+  target_include_directories(qualisys_run_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
   target_link_libraries(qualisys_run_test PRIVATE softafford_fake_qtm GTest::gtest_main yaml-cpp)
   target_compile_definitions(qualisys_run_test PRIVATE
     SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
