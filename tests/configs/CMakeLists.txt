@@ -21,7 +21,7 @@ add_test(NAME readme.examples
 set_tests_properties(readme.examples PROPERTIES TIMEOUT 600)
 
 # PD vs FEM on the shipped liver through `check-model --against fem` (paper Fig. 6a), the
-# bounds near the measured agreement (tests/fem/pd_comparison_test.cpp has both FEM laws):
+# bounds near the measured agreement (plugins/fem/tests/pd_comparison_test.cpp: both FEM laws):
 # - the tool node pushed by [0.025, 0, 0] m, no gravity: measured nmse_mean 3.8e-4, nmse_max
 #   9.2e-3 (bounds 1e-3, 2.5e-2). E cancels in this case (a PD with E x10 gives the same);
 # - gravity (0.1 m/s^2, a 1.5 mm sag) with the tool node held: E and density matter; measured

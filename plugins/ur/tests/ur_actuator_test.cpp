@@ -1,4 +1,4 @@
-// The ur driver against the fake UR controller on 127.0.0.1 (tests/fakes): the command
+// The ur driver against the fake UR controller on 127.0.0.1 (fake_ur_controller.*): the command
 // stream in the base frame, limits, the watchdog, safety stops, lost and broken streams,
 // stop() from another thread. Every wait is bounded; no duration is asserted.
 #include <gtest/gtest.h>
