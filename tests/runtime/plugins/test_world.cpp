@@ -88,11 +88,13 @@ class ToyWorld final : public SimulatedWorld {
   Vector toolPositions() const override { return tools_; }
   ActuatorStatus status() const override { return {!faulted_, faulted_ ? "faulted" : ""}; }
   void stop() noexcept override {
-    stopped_.store(true);
+    // Recorded before the flag is set: the blocked step aborts as soon as it sees the flag,
+    // and its "abort" must not overtake this "stop" in the record.
     try {
       append("stop");
     } catch (...) {
     }
+    stopped_.store(true);
   }
   void advanceTo(double) override {
     if (advances_++ != block_at_step_) return;
