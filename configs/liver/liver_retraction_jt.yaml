@@ -53,6 +53,7 @@ features:
 controller:
   plugin: jacobian_transpose
   gain: 300.0                       # 1/s
-  max_speed: 0.1                    # m/s
   jacobian: static
-  max_action_norm: 1.0e-3           # m per step
+
+limits:
+  max_action_norm: 1.0e-3           # m per contact per step (0.1 m/s)

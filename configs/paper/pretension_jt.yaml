@@ -68,9 +68,10 @@ features:
 controller:
   plugin: jacobian_transpose
   gain: 500.0                                         # 1/s
-  max_speed: 0.02                                     # m/s: 2e-4 m per step
   jacobian: static
-  max_action_norm: 2.0e-4
+
+limits:
+  max_action_norm: 2.0e-4                             # m per contact per step (0.02 m/s)
 
 output:
   frames_every: 0

@@ -3,6 +3,7 @@
 
 #include "command_support.hpp"
 #include "commands.hpp"
+#include "core_owned_keys.hpp"
 #include "json_writer.hpp"
 #include "plugin_registry.hpp"
 #include "run_logger.hpp"
@@ -13,7 +14,8 @@ namespace {
 constexpr const char* kPluginsHelp =
     "usage: softafford plugins [NAME] [--json] [--plugin-path DIR]...\n"
     "Without NAME: every loadable plugin with its kind, version and description.\n"
-    "With NAME: its parameters, types, units, defaults and docs.\n";
+    "With NAME: its parameters, types, units, defaults and docs, and the keys the core reads\n"
+    "for a plugin of its kind (they live at the pipeline's top level, e.g. `limits:`).\n";
 
 void listPlugins(core::PluginRegistry& registry, bool json) {
   core::JsonWriter out;
@@ -60,6 +62,36 @@ void printSchema(const ParameterSchema& schema, const std::string& indent) {
   }
 }
 
+/// The keys the core reads for plugins of `kind`, where they live and how the plugin gets them.
+void printCoreKeys(PluginKind kind) {
+  const auto& keys = core::coreOwnedKeys(kind);
+  if (keys.empty()) return;
+  std::printf(
+      "core keys (read by the core for every %s plugin; they live at the pipeline's top level, "
+      "not in this section):\n",
+      pluginKindName(kind));
+  for (const auto& key : keys) {
+    const ParameterSpec* spec = core::pipelineSpec(key.where);
+    std::printf("  %-22s %s\n", key.where.c_str(), spec ? spec->summary().c_str() : "");
+    if (spec && !spec->docText().empty()) std::printf("      %s\n", spec->docText().c_str());
+    std::printf("      the plugin gets it as: %s\n", key.how.c_str());
+  }
+}
+
+void coreKeysJson(core::JsonWriter& out, PluginKind kind) {
+  out.key("core_keys").beginArray();
+  for (const auto& key : core::coreOwnedKeys(kind)) {
+    const ParameterSpec* spec = core::pipelineSpec(key.where);
+    out.beginObject().field("name", key.where).field("formerly_in_section", key.name);
+    if (spec) {
+      out.field("type", parameterTypeName(spec->type())).field("unit", spec->unitText());
+      out.field("summary", spec->summary()).field("doc", spec->docText());
+    }
+    out.field("plugin_gets", key.how).endObject();
+  }
+  out.endArray();
+}
+
 void describePlugin(core::PluginRegistry& registry, const std::string& name, bool json) {
   auto library = registry.load(name);
   const auto& d = library->descriptor();
@@ -73,13 +105,16 @@ void describePlugin(core::PluginRegistry& registry, const std::string& name, boo
       out.field("unit", spec.unitText()).field("required", spec.isRequired());
       out.field("summary", spec.summary()).field("doc", spec.docText()).endObject();
     }
-    out.endArray().endObject();
+    out.endArray();
+    coreKeysJson(out, library->kind());
+    out.endObject();
     std::printf("%s\n", out.str().c_str());
     return;
   }
   std::printf("%s %s (%s plugin, SDK %s)\n  %s\n  file: %s\nparameters:\n", name.c_str(), d.version,
               pluginKindName(library->kind()), d.sdk_version, d.doc, library->path().c_str());
   printSchema(library->schema(), "  ");
+  printCoreKeys(library->kind());
 }
 
 }  // namespace

@@ -44,7 +44,7 @@ Value referenceSection(core::PluginRegistry& registry, const Value& model_sectio
     if (key != "plugin" && library->schema().find(key)) section.set(key, value);
   section.assignPaths("against");
   std::vector<Diagnostic> problems;
-  registry.validateSection(section, PluginKind::DeformationModel, problems, {}, &core::coreKeysFor);
+  registry.validateSection(section, PluginKind::DeformationModel, problems, {});
   if (!problems.empty()) throw ConfigError(problems);
   return section;
 }

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <limits>
 
+#include "actuator_contacts.hpp"
 #include "config_anchor.hpp"
+#include "pipeline_limits.hpp"
 
 namespace softafford::core {
 namespace {
@@ -85,23 +87,6 @@ void checkContactNodes(const DeformationModel& model, const Value& contacts,
   }
 }
 
-ControlLimits readLimits(const Value& controller) {
-  ControlLimits limits;
-  limits.max_action_norm = controller.getReal("max_action_norm");
-  if (const Value* strain = controller.find("strain_limit"); strain && strain->isMap()) {
-    StrainLimit limit;
-    limit.measure = *strainMeasureFromName(strain->getString("measure"));
-    limit.min = strain->getReal("min");
-    limit.max = strain->getReal("max");
-    if (limit.min >= limit.max)
-      throw strain->error("expected min < max, got min " + std::to_string(limit.min) + " and max " +
-                              std::to_string(limit.max),
-                          "pipeline");
-    limits.strain = limit;
-  }
-  return limits;
-}
-
 /// The lengths a plugin's schema ties to the pipeline's dimension (lengthInDimensions).
 void checkLengths(PluginRegistry& registry, const Value& section, int dimension, int markers) {
   const std::string plugin = section.getString("plugin");
@@ -153,13 +138,12 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
   if (root.has("world")) {
     p.world = registry.create<SimulatedWorld>(root.at("world"), PluginKind::SimulatedWorld);
     p.sensor = p.world;
-    p.sensor_timeout = root.at("world").getReal("sensor_timeout");
     note("world", root.at("world"));
   } else {
     p.sensor = registry.create<SensorSource>(root.at("sensor"), PluginKind::SensorSource);
-    p.sensor_timeout = root.at("sensor").getReal("sensor_timeout");
     note("sensor", root.at("sensor"));
   }
+  p.sensor_timeout = readSensorTimeout(root);
 
   // Contacts and markers.
   const Value& contacts = root.at("contacts");
@@ -192,38 +176,18 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
   if (p.markerCount() == 0) throw markers.error("expected at least one marker", "pipeline");
   anchoring(markers, [&] { p.sensor->configureMarkers(p.dimension, p.marker_rest); });
 
-  // Actuators: the world drives every contact; bench arms drive their listed ones.
+  // Actuators: the world drives every contact; bench arms drive theirs (actuator_contacts).
   if (p.world) {
     std::vector<int> all(p.contactCount());
     for (int k = 0; k < p.contactCount(); ++k) all[k] = k;
     p.actuators.push_back({p.world, all, "world"});
   } else {
     const auto& sections = root.at("actuators").asList();
-    std::vector<int> owner(p.contactCount(), -1);
     for (std::size_t a = 0; a < sections.size(); ++a) {
       ActuatorBinding binding;
       binding.actuator = registry.create<Actuator>(sections[a], PluginKind::Actuator);
       binding.name = sections[a].getString("plugin");
-      if (sections[a].has("contacts")) {
-        binding.contacts = sections[a].getIntList("contacts");
-      } else {
-        for (int k = 0; k < p.contactCount(); ++k) binding.contacts.push_back(k);
-      }
-      for (int k : binding.contacts) {
-        if (k >= p.contactCount())
-          throw sections[a].errorAt("contacts",
-                                    "contact " + std::to_string(k) +
-                                        " does not exist (the pipeline has " +
-                                        std::to_string(p.contactCount()) + ")",
-                                    binding.name);
-        if (owner[k] >= 0)
-          throw sections[a].errorAt("contacts",
-                                    "contact " + std::to_string(k) +
-                                        " is already driven by actuator " +
-                                        std::to_string(owner[k]),
-                                    binding.name);
-        owner[k] = static_cast<int>(a);
-      }
+      binding.contacts = actuatorContacts(root, a, p.contactCount());  // checked with the config
       Vector rest(p.dimension * static_cast<int>(binding.contacts.size()));
       for (std::size_t j = 0; j < binding.contacts.size(); ++j)
         rest.segment(p.dimension * j, p.dimension) =
@@ -232,10 +196,6 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
       note("actuators[" + std::to_string(a) + "]", sections[a]);
       p.actuators.push_back(std::move(binding));
     }
-    for (int k = 0; k < p.contactCount(); ++k)
-      if (owner[k] < 0)
-        throw root.errorAt("actuators", "contact " + std::to_string(k) + " has no actuator",
-                           "pipeline");
   }
   if (p.world)
     anchoring(contacts, [&] { p.world->configureContacts(p.dimension, p.contact_rest); });
@@ -259,7 +219,7 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
   if (p.controller->requiresModel() && !p.model)
     throw controller.errorAt("plugin", "this controller needs a `model:` section in the pipeline",
                              controller.getString("plugin"));
-  p.limits = readLimits(controller);
+  p.limits = readControlLimits(root);
 
   if (root.has("affordance")) {
     const Value& metric = root.at("affordance").at("metric");

@@ -2,24 +2,13 @@
 
 #include <filesystem>
 
+#include "actuator_contacts.hpp"
+#include "core_owned_keys.hpp"
+#include "pipeline_limits.hpp"
 #include "pipeline_schema.hpp"
 #include "yaml_value.hpp"
 
 namespace softafford::core {
-
-const ParameterSchema* coreKeysFor(PluginKind kind) {
-  switch (kind) {
-    case PluginKind::Controller:
-      return controllerLimitsSchema().get();
-    case PluginKind::SimulatedWorld:
-    case PluginKind::SensorSource:
-      return sensorCoreSchema().get();
-    case PluginKind::Actuator:
-      return actuatorCoreSchema().get();
-    default:
-      return nullptr;
-  }
-}
 
 namespace {
 
@@ -79,17 +68,19 @@ PipelineConfig loadPipelineConfig(const std::string& file,
   }
   if (!problems.empty()) throw ConfigError(problems);
   if (!config.root.isMap()) throw config.root.error("expected a map of pipeline keys", "pipeline");
-  for (const char* key : {"stop", "output"})
+  for (const char* key : {"stop", "limits", "output"})
     if (!config.root.find(key)) config.root.set(key, Value::map({}, config.root.location()));
   config.root.assignPaths("");
 
   pipelineSchema()->validate(
       config.root, "pipeline", problems, config.base_dir,
       [&registry, &config](Value& section, PluginKind kind, std::vector<Diagnostic>& out) {
-        registry.validateSection(section, kind, out, config.base_dir, &coreKeysFor);
+        registry.validateSection(section, kind, out, config.base_dir, &checkCoreOwnedKeys);
       });
   checkSources(config.root, problems);
   checkStop(config.root, problems);
+  checkLimits(config.root, problems);
+  checkActuatorContacts(config.root, problems);
   if (!problems.empty()) throw ConfigError(problems);
   return config;
 }

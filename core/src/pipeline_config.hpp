@@ -16,13 +16,12 @@ struct PipelineConfig {
 };
 
 /// Reads `file`, applies `--set` overrides in order, validates the top level and every
-/// plugin section (loading the plugins named), and checks cross-key rules (a world, or a
-/// sensor with actuators). Every problem is reported in one ConfigError.
+/// plugin section (loading the plugins named; no plugin section may hold or declare a key
+/// the core owns, core_owned_keys.hpp), and checks cross-key rules (a world, or a sensor
+/// with actuators; a bound in `limits:`; `actuator_contacts:`). Every problem is reported in
+/// one ConfigError.
 PipelineConfig loadPipelineConfig(const std::string& file,
                                   const std::vector<std::string>& overrides,
                                   PluginRegistry& registry);
-
-/// Keys the core reads inside plugin sections of `kind` (see pipeline_schema.hpp), or null.
-const ParameterSchema* coreKeysFor(PluginKind kind);
 
 }  // namespace softafford::core

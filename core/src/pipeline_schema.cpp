@@ -1,55 +1,9 @@
 #include "pipeline_schema.hpp"
 
+#include "pipeline_limits.hpp"
 #include "softafford/plugin_kind.hpp"
 
 namespace softafford::core {
-
-std::shared_ptr<const ParameterSchema> controllerLimitsSchema() {
-  static const auto schema = [] {
-    auto s = std::make_shared<ParameterSchema>();
-    s->real("max_action_norm")
-        .unit("m")
-        .defaultValue(2e-4)
-        .greaterThan(0)
-        .doc("largest displacement of one contact in one control step (safety filter clamps)");
-    auto strain = std::make_shared<ParameterSchema>();
-    strain->choice("measure", {"area_ratio", "max_stretch", "green"})
-        .defaultValue("area_ratio")
-        .doc("per-element strain measure");
-    strain->real("min").defaultValue(0.0).doc("lower bound of the strain measure");
-    strain->real("max").defaultValue(1.4).doc("upper bound of the strain measure");
-    s->section("strain_limit", strain)
-        .optional()
-        .doc("tissue strain bounds given to controllers (e.g. det F <= 1.4)");
-    return s;
-  }();
-  return schema;
-}
-
-std::shared_ptr<const ParameterSchema> sensorCoreSchema() {
-  static const auto schema = [] {
-    auto s = std::make_shared<ParameterSchema>();
-    s->real("sensor_timeout")
-        .unit("s")
-        .defaultValue(0.5)
-        .greaterThan(0)
-        .doc("stop every actuator when the newest marker frame is older than this");
-    return s;
-  }();
-  return schema;
-}
-
-std::shared_ptr<const ParameterSchema> actuatorCoreSchema() {
-  static const auto schema = [] {
-    auto s = std::make_shared<ParameterSchema>();
-    s->intList("contacts")
-        .optional()
-        .min(0)
-        .doc("which entries of the pipeline's contacts this actuator drives (default: all)");
-    return s;
-  }();
-  return schema;
-}
 
 std::shared_ptr<const ParameterSchema> pipelineSchema() {
   static const auto schema = [] {
@@ -100,6 +54,11 @@ std::shared_ptr<const ParameterSchema> pipelineSchema() {
         .doc("simulated tissue providing the sensor and the actuators");
     s->plugin("sensor", PluginKind::SensorSource).optional().doc("marker tracker (bench)");
     s->pluginList("actuators", PluginKind::Actuator).optional().doc("robot arms (bench)");
+    s->any("actuator_contacts")
+        .optional()
+        .doc(
+            "which contacts each actuator drives: one list of indices into `contacts` per "
+            "`actuators` entry, e.g. [[0], [1]] (default: a single actuator drives all)");
     s->pointRefs("contacts")
         .required()
         .doc("contact points: model node indices or {position: [..]} (m)");
@@ -110,6 +69,11 @@ std::shared_ptr<const ParameterSchema> pipelineSchema() {
         .size(1, -1)
         .doc("task features; their kappa are stacked");
     s->plugin("controller", PluginKind::Controller).required().doc("the control law");
+    s->section("limits", limitsSchema())
+        .defaultValue(Value::map())
+        .doc(
+            "bounds the core enforces and hands to the plugins: the contacts' motion "
+            "(max_action_norm and/or max_speed, at least one), strain, sensor timeout");
 
     auto affordance = std::make_shared<ParameterSchema>();
     affordance->plugin("metric", PluginKind::AffordanceMetric)
@@ -119,7 +83,7 @@ std::shared_ptr<const ParameterSchema> pipelineSchema() {
         .unit("m")
         .optional()
         .greaterThan(0)
-        .doc("radius of each contact's action set (default: max_action_norm)");
+        .doc("radius of each contact's action set (default: the per-step bound of `limits`)");
     s->section("affordance", affordance)
         .optional()
         .doc("score the configured contacts before acting");

@@ -148,7 +148,7 @@ std::shared_ptr<PluginLibrary> PluginRegistry::load(const std::string& name) {
 }
 
 void PluginRegistry::validateSection(Value& section, PluginKind kind, std::vector<Diagnostic>& out,
-                                     const std::string& base_dir, CoreKeysForKind core_keys) {
+                                     const std::string& base_dir, SectionCheck check) {
   const Value* plugin = section.isMap() ? section.find("plugin") : nullptr;
   if (!plugin || !plugin->isString()) {
     out.push_back({section.location(), section.path(), pluginKindName(kind),
@@ -173,13 +173,12 @@ void PluginRegistry::validateSection(Value& section, PluginKind kind, std::vecto
     return;
   }
   ParameterSchema schema = library->schema();
+  if (check) check(schema, section, kind, name, out);
   schema.allowKey("plugin");
-  if (core_keys)
-    if (const ParameterSchema* extra = core_keys(kind)) schema.merge(*extra);
   schema.validate(section, name, out, base_dir,
-                  [this, &base_dir, core_keys](Value& nested, PluginKind nested_kind,
-                                               std::vector<Diagnostic>& nested_out) {
-                    validateSection(nested, nested_kind, nested_out, base_dir, core_keys);
+                  [this, &base_dir](Value& nested, PluginKind nested_kind,
+                                    std::vector<Diagnostic>& nested_out) {
+                    validateSection(nested, nested_kind, nested_out, base_dir);
                   });
 }
 

@@ -34,11 +34,14 @@ class PluginRegistry : public PluginFactory {
   std::shared_ptr<PluginLibrary> load(const std::string& name);
 
   /// Validates a plugin section {plugin: NAME, ...} in place against NAME's schema (kind
-  /// checked) plus `core_keys` (keys the core reads in that section, may be null), appending
-  /// diagnostics. Nested plugin sections are validated recursively (with `nested_core_keys`).
-  using CoreKeysForKind = const ParameterSchema* (*)(PluginKind kind);
+  /// checked), appending diagnostics. `check`, when given, runs first on this section (not
+  /// on nested ones) with the plugin's schema: the core's own rules for the section (keys it
+  /// owns, core_owned_keys.hpp); it may erase keys it reported. Nested plugin sections are
+  /// validated recursively.
+  using SectionCheck = void (*)(const ParameterSchema& schema, Value& section, PluginKind kind,
+                                const std::string& plugin, std::vector<Diagnostic>& out);
   void validateSection(Value& section, PluginKind kind, std::vector<Diagnostic>& out,
-                       const std::string& base_dir, CoreKeysForKind core_keys = nullptr);
+                       const std::string& base_dir, SectionCheck check = nullptr);
 
   /// Creates the plugin of an already validated section. The result keeps its library
   /// loaded. Throws ConfigError (factory diagnostics, or a load error at `plugin:`) or

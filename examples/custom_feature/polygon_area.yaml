@@ -43,8 +43,10 @@ features:
 controller:
   plugin: jacobian_transpose
   gain: 1.0
-  max_speed: 0.02
   jacobian: static
+
+limits:
+  max_speed: 0.02              # m/s per contact: 2e-4 m per step at dt 0.01
 
 output:
   log: true

@@ -291,6 +291,24 @@ TEST(Schema, DeclarationMistakesAreProgrammingErrors) {
   EXPECT_THROW(s.realVector("v", 3, 2), std::invalid_argument);
 }
 
+TEST(Schema, MergeNeverLetsASameNameKeyWinSilently) {
+  ParameterSchema s;
+  s.real("gain").defaultValue(1.0);
+  s.allowKey("plugin");
+  ParameterSchema other;
+  other.real("max_action_norm").defaultValue(2e-4);
+  s.merge(other);
+  ASSERT_NE(s.find("max_action_norm"), nullptr);
+  ParameterSchema clash;
+  clash.real("gain").defaultValue(5.0);
+  clash.real("tolerance");
+  EXPECT_THROW(s.merge(clash), std::invalid_argument);
+  EXPECT_EQ(s.find("tolerance"), nullptr);  // unchanged
+  ParameterSchema key_clash;
+  key_clash.string("plugin");
+  EXPECT_THROW(s.merge(key_clash), std::invalid_argument);
+}
+
 TEST(ClosestMatch, OnlySuggestsCloseWords) {
   const std::vector<std::string> keys{"total_mass", "youngs_modulus", "dt", "size"};
   EXPECT_EQ(closestMatch("totalmass", keys), "total_mass");

@@ -124,6 +124,15 @@ softafford_config_error(contact_is_fixed "${pretension}"
   "--set #1:1:14: error: contacts[1] (pipeline): contact node 5, a fixed node of the model"
   "--set" "contacts=[55,5]")
 
+# Issue 15: the limits are the pipeline's (`limits:`); jacobian_transpose's former max_speed
+# and the controller's former max_action_norm say where they went.
+softafford_config_error(limits_max_speed_moved "${pretension}"
+  "--set #1:1:12: error: controller.max_speed (jacobian_transpose): `max_speed` moved to the pipeline's `limits:` section (limits.max_speed)"
+  --set controller.max_speed=0.02)
+softafford_config_error(limits_max_action_norm_moved "${liver}"
+  "--set #1:1:12: error: controller.max_action_norm (jacobian_transpose): `max_action_norm` moved to the pipeline's `limits:` section (limits.max_action_norm)"
+  --set controller.max_action_norm=1.0e-3)
+
 # `validate` (and `run`) check the stop criteria against the feature components: three
 # bounds for the pre-tension's three components pass, two do not.
 add_test(NAME configs.error.stop_bounds_per_feature_component

@@ -16,6 +16,7 @@ softafford_add_plugin(badabi SOURCES bad_plugins/badabi.cpp OUTPUT_DIRECTORY "${
 target_compile_definitions(softafford_plugin_badabi PRIVATE SOFTAFFORD_ABI_VERSION_OVERRIDE=999)
 softafford_add_plugin(noentry SOURCES bad_plugins/noentry.cpp OUTPUT_DIRECTORY "${BAD_PLUGIN_DIR}/noentry" NO_INSTALL)
 softafford_add_plugin(wrongname SOURCES bad_plugins/wrongname.cpp OUTPUT_DIRECTORY "${BAD_PLUGIN_DIR}/wrongname" NO_INSTALL)
+softafford_add_plugin(shadowing SOURCES bad_plugins/shadowing.cpp OUTPUT_DIRECTORY "${BAD_PLUGIN_DIR}/shadowing" NO_INSTALL)
 add_library(softafford_test_entry_provider SHARED bad_plugins/provider.cpp)
 target_link_libraries(softafford_test_entry_provider PRIVATE SoftAfford::sdk)
 set_target_properties(softafford_test_entry_provider PROPERTIES
@@ -41,6 +42,6 @@ foreach(src ${runtime_tests})
   target_link_libraries(${name} PRIVATE softafford_core GTest::gtest_main yaml-cpp)
   target_compile_definitions(${name} PRIVATE ${runtime_test_defs})
   add_dependencies(${name} softafford ${test_plugin_targets} softafford_plugin_badabi softafford_plugin_noentry
-                   softafford_plugin_wrongname softafford_plugin_borrowed)
+                   softafford_plugin_wrongname softafford_plugin_borrowed softafford_plugin_shadowing)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -11,23 +11,24 @@ namespace {
 
 // A valid pipeline; tests replace one line to break it.
 const char* const kValid =
-    "name: errors\n"                  // 1
-    "max_steps: 10\n"                 // 2
-    "dt: 0.01\n"                      // 3
-    "model:\n"                        // 4
-    "  plugin: test_model\n"          // 5
-    "  cells: 4\n"                    // 6
-    "world:\n"                        // 7
-    "  plugin: test_world\n"          // 8
-    "contacts: [12, 14]\n"            // 9
-    "markers: [7, 17]\n"              // 10
-    "features:\n"                     // 11
-    "  - plugin: test_feature\n"      // 12
-    "    offset: [0.004, 0.0]\n"      // 13
-    "controller:\n"                   // 14
-    "  plugin: test_controller\n"     // 15
-    "  use_model: true\n"             // 16
-    "stop: {loss_below: 1.0e-12}\n";  // 17
+    "name: errors\n"                        // 1
+    "max_steps: 10\n"                       // 2
+    "dt: 0.01\n"                            // 3
+    "model:\n"                              // 4
+    "  plugin: test_model\n"                // 5
+    "  cells: 4\n"                          // 6
+    "world:\n"                              // 7
+    "  plugin: test_world\n"                // 8
+    "contacts: [12, 14]\n"                  // 9
+    "markers: [7, 17]\n"                    // 10
+    "features:\n"                           // 11
+    "  - plugin: test_feature\n"            // 12
+    "    offset: [0.004, 0.0]\n"            // 13
+    "controller:\n"                         // 14
+    "  plugin: test_controller\n"           // 15
+    "  use_model: true\n"                   // 16
+    "stop: {loss_below: 1.0e-12}\n"         // 17
+    "limits: {max_action_norm: 2.0e-4}\n";  // 18
 
 std::string replaceLine(const std::string& text, int line, const std::string& replacement) {
   std::string out;
@@ -202,6 +203,137 @@ TEST(ConfigErrors, ListElementKeysViaSetGetASuggestion) {
   Checked word = check(kValid, {"--set", "features[0].markers=3"});
   EXPECT_NE(word.validate.err.find("did you mean 'expect_markers'"), std::string::npos)
       << word.validate.err;
+}
+
+// Limits are the pipeline's (`limits:`, `actuator_contacts:`): each old spelling inside a
+// plugin section says where its key went.
+TEST(ConfigErrors, OldSpellingsOfTheLimitsSayWhereTheKeyWent) {
+  const std::string moved = "` moved to the pipeline's `limits:` section (limits.";
+  Checked norm = check(replaceLine(kValid, 16, "  max_action_norm: 0.001"));
+  expectError(norm, norm.file + ":16:3: error: controller.max_action_norm (test_controller)",
+              "`max_action_norm" + moved + "max_action_norm)");
+  Checked strain = check(replaceLine(kValid, 16, "  strain_limit: {max: 1.4}"));
+  expectError(strain, strain.file + ":16:3: error: controller.strain_limit (test_controller)",
+              "`strain_limit" + moved + "strain_limit)");
+  Checked speed = check(replaceLine(kValid, 16, "  max_speed: 0.02"));
+  expectError(speed, speed.file + ":16:3: error: controller.max_speed (test_controller)",
+              "`max_speed" + moved + "max_speed)");
+  Checked world = check(replaceLine(kValid, 8, "  plugin: test_world\n  sensor_timeout: 0.5"));
+  expectError(world, world.file + ":9:3: error: world.sensor_timeout (test_world)",
+              "`sensor_timeout" + moved + "sensor_timeout)");
+  // Reported once (not also as an unknown key), beside the section's other errors.
+  EXPECT_EQ(world.validate.err.find("unknown key"), std::string::npos) << world.validate.err;
+}
+
+// A bench pipeline: a sensor, two actuators and their contacts.
+const char* const kBench =
+    "name: bench\n"                                                    // 1
+    "max_steps: 3\n"                                                   // 2
+    "stop: {loss_below: 1.0e-12}\n"                                    // 3
+    "sensor:\n"                                                        // 4
+    "  plugin: test_sensor\n"                                          // 5
+    "actuators:\n"                                                     // 6
+    "  - plugin: test_actuator\n"                                      // 7
+    "  - plugin: test_actuator\n"                                      // 8
+    "actuator_contacts: [[0], [1]]\n"                                  // 9
+    "contacts: [{position: [0.0, 0.05]}, {position: [0.1, 0.05]}]\n"   // 10
+    "markers: [{position: [0.05, 0.05]}, {position: [0.05, 0.08]}]\n"  // 11
+    "features:\n"                                                      // 12
+    "  - plugin: test_feature\n"                                       // 13
+    "controller:\n"                                                    // 14
+    "  plugin: test_controller\n"                                      // 15
+    "limits: {max_action_norm: 0.0005}\n";                             // 16
+
+TEST(ConfigErrors, OldSpellingsOfTheBenchKeysSayWhereTheKeyWent) {
+  Checked ok = check(kBench);
+  EXPECT_EQ(ok.validate.status, 0) << ok.validate.err;
+  Checked sensor = check(replaceLine(kBench, 5, "  plugin: test_sensor\n  sensor_timeout: 2.0"));
+  expectError(sensor, sensor.file + ":6:3: error: sensor.sensor_timeout (test_sensor)",
+              "`sensor_timeout` moved to the pipeline's `limits:` section (limits.sensor_timeout)");
+  Checked contacts = check(replaceLine(kBench, 7, "  - plugin: test_actuator\n    contacts: [0]"));
+  expectError(contacts, contacts.file + ":8:5: error: actuators[0].contacts (test_actuator)",
+              "`contacts` moved to the pipeline's `actuator_contacts:` (one list of contact "
+              "indices per `actuators` entry, e.g. `actuator_contacts: [[0], [1]]`)");
+}
+
+TEST(ConfigErrors, APluginKeyThatShadowsACoreKeyIsAnError) {
+  // `shadowing` declares max_speed in its schema: an error wherever it is named, even where
+  // the pipeline does not write the key.
+  Checked c = check(replaceLine(replaceLine(kValid, 15, "  plugin: shadowing"), 16, "#"),
+                    {"--plugin-path", std::string(BAD_PLUGIN_DIR) + "/shadowing"});
+  expectError(c, c.file + ":15:11: error: controller.plugin (shadowing)",
+              "plugin 'shadowing' declares the key `max_speed`, which shadows the core's "
+              "`limits.max_speed`");
+}
+
+TEST(ConfigErrors, TheLimitsNeedABoundOnTheMotion) {
+  Checked none = check(replaceLine(kValid, 18, "limits: {sensor_timeout: 0.5}"));
+  expectError(none, none.file + ":18:9: error: limits (pipeline)",
+              "no bound on the contacts' motion: give max_action_norm (m per contact per step) "
+              "or max_speed (m/s)");
+  Checked absent = check(replaceLine(kValid, 18, "#"));
+  expectError(absent, absent.file + ":1:1: error: limits (pipeline)", "no bound on the contacts'");
+  Checked speed = check(replaceLine(kValid, 18, "limits: {max_speed: 0.05}"));
+  EXPECT_EQ(speed.validate.status, 0) << speed.validate.err;
+}
+
+TEST(ConfigErrors, BadLimitValuesAreLocated) {
+  const std::string line = "limits: {max_action_norm: 2.0e-4, ";
+  Checked negative = check(replaceLine(kValid, 18, "limits: {max_action_norm: -1.0}"));
+  expectError(negative, negative.file + ":18:27: error: limits.max_action_norm (pipeline)",
+              "expected > 0");
+  Checked timeout = check(replaceLine(kValid, 18, line + "sensor_timeout: 0}"));
+  expectError(timeout, timeout.file + ":18:51: error: limits.sensor_timeout (pipeline)",
+              "expected > 0");
+  Checked strain = check(replaceLine(kValid, 18, line + "strain_limit: {min: 2.0, max: 1.0}}"));
+  expectError(strain, strain.file + ":18:49: error: limits.strain_limit (pipeline)",
+              "expected min < max, got min 2.000000 and max 1.000000");
+  Checked measure = check(replaceLine(kValid, 18, line + "strain_limit: {measure: volume}}"));
+  expectError(measure, measure.file + ":18:59: error: limits.strain_limit.measure (pipeline)",
+              "volume");
+  Checked typo = check(replaceLine(kValid, 18, line + "max_sped: 0.02}"));
+  expectError(typo, typo.file + ":18:35: error: limits.max_sped (pipeline)",
+              "did you mean 'max_speed'");
+  // max_speed * dt overflows: no usable bound per step.
+  Checked huge =
+      check(replaceLine(replaceLine(kValid, 18, "limits: {max_speed: 1.0e308}"), 3, "dt: 10.0"));
+  expectError(huge, huge.file + ":18:21: error: limits.max_speed (pipeline)",
+              "max_speed * dt = inf m is not a usable bound per step; give max_action_norm");
+}
+
+TEST(ConfigErrors, TheActuatorContactMapIsChecked) {
+  auto with = [](const std::string& map) { return replaceLine(kBench, 9, map); };
+  Checked missing = check(with("#"));
+  expectError(missing, missing.file + ":6:1: error: actuators (pipeline)",
+              "2 actuators: say which contacts each drives with `actuator_contacts:`");
+  Checked short_map = check(with("actuator_contacts: [[0, 1]]"));
+  expectError(short_map, short_map.file + ":9:20: error: actuator_contacts (pipeline)",
+              "expected one list of contact indices per actuators entry (2)");
+  Checked twice = check(with("actuator_contacts: [[0], [0]]"));
+  expectError(twice, twice.file + ":9:27: error: actuator_contacts[1][0] (pipeline)",
+              "contact 0 is already driven by actuator 0");
+  Checked beyond = check(with("actuator_contacts: [[0], [2]]"));
+  expectError(beyond, beyond.file + ":9:27: error: actuator_contacts[1][0] (pipeline)",
+              "contact 2 does not exist (the pipeline has 2)");
+  Checked empty = check(with("actuator_contacts: [[0, 1], []]"));
+  expectError(empty, empty.file + ":9:29: error: actuator_contacts[1] (pipeline)",
+              "expected the non-empty list of contact indices actuators[1] drives");
+  Checked word = check(with("actuator_contacts: [[0], [one]]"));
+  expectError(word, word.file + ":9:27: error: actuator_contacts[1][0] (pipeline)",
+              "expected a contact index (an integer >= 0)");
+  Checked unowned =
+      check(kBench, {"--set",
+                     "contacts=[{position: [0.0, 0.05]}, {position: [0.1, 0.05]}, {position: "
+                     "[0.05, 0.0]}]"});
+  expectError(unowned, unowned.file + ":9:20: error: actuator_contacts (pipeline)",
+              "contact 2 has no actuator");
+  // One actuator drives every contact without the map.
+  Checked single = check(replaceLine(with("#"), 8, "#"));
+  EXPECT_EQ(single.validate.status, 0) << single.validate.err;
+  // A simulated world drives every contact itself.
+  Checked world = check(kValid, {"--set", "actuator_contacts=[[0, 1]]"});
+  expectError(world, "--set #1:1:19: error: actuator_contacts (pipeline)",
+              "a simulated world drives every contact itself");
 }
 
 // The corpus of broken pipelines above, and the valid ones: `validate` and `run` reach the

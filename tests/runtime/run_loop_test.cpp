@@ -139,6 +139,54 @@ TEST(SafetyFilter, ClampsAnOversizedActionToTheNormBound) {
   for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(std::hypot(x[i], y[i]), 0.001, 1e-12);
 }
 
+TEST(SafetyFilter, ClampsToMaxSpeedTimesDtWhenThatIsTighter) {
+  // limits: max_action_norm 0.001 and max_speed 0.05 m/s at dt 0.01: 5e-4 m per step.
+  RunOutcome r = run("toy_model_based.yaml", {"--set", "controller.inject=oversize", "--set",
+                                              "max_steps=5", "--set", "limits.max_speed=0.05"});
+  EXPECT_EQ(r.cli.status, 1) << r.cli.err;
+  EXPECT_EQ(r.summary["clamped_actions"].as<int>(), 10);  // 2 contacts x 5 steps
+  const auto x = logColumn(r.dir, "action1_x"), y = logColumn(r.dir, "action1_y");
+  ASSERT_EQ(x.size(), 5u);
+  for (std::size_t i = 0; i < x.size(); ++i) EXPECT_NEAR(std::hypot(x[i], y[i]), 5e-4, 1e-12);
+}
+
+/// The limits test_controller was handed, from its report_limits fault.
+std::string limitsSeenByTheController(const std::vector<std::string>& limits) {
+  std::vector<std::string> args = {"--set", "controller.inject=report_limits"};
+  for (const std::string& l : limits) args.insert(args.end(), {"--set", "limits." + l});
+  RunOutcome r = run("toy_model_based.yaml", args);
+  EXPECT_EQ(r.cli.status, 3) << r.cli.err;
+  const std::string reason = r.summary["stop_reason"].as<std::string>();
+  const std::string prefix = "limits: ";
+  const auto at = reason.find(prefix);
+  return at == std::string::npos ? reason : reason.substr(at + prefix.size());
+}
+
+TEST(RunLoop, TheControllerGetsThePipelinesLimitsTyped) {
+  // toy_model_based.yaml: limits {max_action_norm: 0.001}, dt 0.01.
+  EXPECT_EQ(limitsSeenByTheController({}), "max_action_norm 0.001, strain none");
+  // The per-step bound is min(max_action_norm, max_speed * dt): 0.02 m/s gives 2e-4 m...
+  EXPECT_EQ(limitsSeenByTheController({"max_speed=0.02"}),
+            "max_action_norm 0.00020000000000000001, strain none");
+  // ... and 0.5 m/s (5e-3 m per step) leaves max_action_norm the bound.
+  EXPECT_EQ(limitsSeenByTheController({"max_speed=0.5"}), "max_action_norm 0.001, strain none");
+  EXPECT_EQ(limitsSeenByTheController({"strain_limit={measure: green, min: -0.25, max: 0.5}"}),
+            "max_action_norm 0.001, strain green [-0.25, 0.5]");
+}
+
+TEST(RunLoop, ASingleActuatorDrivesEveryContact) {
+  // toy_bench.yaml without its second actuator and without actuator_contacts: the one
+  // actuator gets both contacts, each clamped to 5e-4 m, so each command has norm
+  // sqrt(2) * 5e-4. With the map [[0], [1]] each actuator's command has norm 5e-4.
+  const std::string record = test::freshDir("rec") + "/arm.txt";
+  RunOutcome r =
+      run("toy_bench.yaml", {"--set", "controller.inject=oversize", "--set", "max_steps=2", "--set",
+                             "actuators=[{plugin: test_actuator, record: " + record + "}]", "--set",
+                             "actuator_contacts=null"});
+  EXPECT_EQ(r.cli.status, 1) << r.cli.err;
+  EXPECT_EQ(test::readFile(record), "command 0.000707\ncommand 0.000707\nstop\n");
+}
+
 TEST(SafetyFilter, RejectsNaNAndStopsTheActuators) {
   const std::string record = test::freshDir("rec") + "/arm.txt";
   RunOutcome r =
@@ -153,7 +201,7 @@ TEST(SafetyFilter, RejectsNaNAndStopsTheActuators) {
 
 TEST(SafetyFilter, StopsOnAStaleSensor) {
   RunOutcome r = run("toy_model_based.yaml",
-                     {"--set", "world.stale_after=3", "--set", "world.sensor_timeout=0.025"});
+                     {"--set", "world.stale_after=3", "--set", "limits.sensor_timeout=0.025"});
   EXPECT_EQ(r.cli.status, 3) << r.cli.err;
   const std::string reason = r.summary["stop_reason"].as<std::string>();
   EXPECT_NE(reason.find("stale"), std::string::npos) << reason;

@@ -97,8 +97,8 @@ TEST_P(JacobianTransposeModes, OneStepLowersTheLossAsPredicted) {
   const DistanceTask task = taskFor(*model);
   JacobianTransposeOptions options;
   options.mode = mode;
-  options.max_speed = 1.0;  // no clipping: the law itself
-  const ControlInput in = task.input(*model);
+  ControlInput in = task.input(*model);
+  in.limits.max_action_norm = 1.0 * kDt;  // no clipping: the law itself
   // Probe dL/da with gain 1, then pick the gain whose predicted decrease is 5% of the loss:
   // small enough for the first-order prediction, large enough to measure.
   JacobianTransposeController probe(options);
@@ -164,9 +164,9 @@ TEST(JacobianTranspose, EachContactIsClippedToItsBound) {
   const DistanceTask task = taskFor(*model);
   JacobianTransposeOptions options;
   options.gain = 1e6;
-  options.max_speed = 0.02;
   JacobianTransposeController controller(options);
   ControlInput in = task.input(*model);
+  in.limits.max_action_norm = 0.02 * kDt;  // the bound the pipeline hands the controller
   const Vector action = controller.computeAction(in);
   const Vector& g = controller.lastLossGradient();
   for (int c = 0; c < 2; ++c) {
@@ -175,7 +175,7 @@ TEST(JacobianTranspose, EachContactIsClippedToItsBound) {
     EXPECT_NEAR(action.segment(2 * c, 2).normalized().dot(-g.segment(2 * c, 2).normalized()), 1.0,
                 1e-12);
   }
-  in.limits.max_action_norm = 5e-5;  // the pipeline's limit is tighter
+  in.limits.max_action_norm = 5e-5;  // a tighter limit
   const Vector limited = controller.computeAction(in);
   for (int c = 0; c < 2; ++c) EXPECT_NEAR(limited.segment(2 * c, 2).norm(), 5e-5, 1e-15);
 }

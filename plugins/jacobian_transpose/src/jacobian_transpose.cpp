@@ -12,11 +12,6 @@ std::shared_ptr<const ParameterSchema> jacobianTransposeSchema() {
   schema->real("gain").unit("1/s").defaultValue(1.0).greaterThan(0.0).doc(
       "contact velocity per unit loss gradient: v = -gain * dL/dy (dL/dy in m for a "
       "loss in m^2)");
-  schema->real("max_speed")
-      .unit("m/s")
-      .defaultValue(0.02)
-      .greaterThan(0.0)
-      .doc("per-contact speed bound; each step's action is clipped to max_speed * dt");
   schema->choice("jacobian", {"static", "step"})
       .defaultValue("static")
       .doc(
@@ -30,7 +25,6 @@ namespace {
 JacobianTransposeOptions optionsFrom(const Value& params) {
   JacobianTransposeOptions options;
   options.gain = params.getReal("gain");
-  options.max_speed = params.getReal("max_speed");
   options.mode = params.getString("jacobian") == "step" ? JacobianMode::Step : JacobianMode::Static;
   return options;
 }
@@ -74,14 +68,15 @@ Vector JacobianTransposeController::computeAction(const ControlInput& input) {
     throw RuntimeFault("jacobian_transpose: the model returned an invalid loss gradient");
   last_gradient_ = dL_da;
 
-  double bound = options_.max_speed * input.dt;
-  if (input.limits.max_action_norm > 0.0) bound = std::min(bound, input.limits.max_action_norm);
+  // The pipeline's per-step bound, min(max_action_norm, max_speed * dt) of its `limits:`;
+  // none (0) only in a hand-built input.
+  const double bound = input.limits.max_action_norm;
   Vector action = -options_.gain * input.dt * dL_da;
   int clipped = 0;
   for (int c = 0; c < input.contact_count; ++c) {
     auto a_c = action.segment(d * c, d);
     const double norm = a_c.norm();
-    if (norm > bound) {
+    if (bound > 0.0 && norm > bound) {
       a_c *= bound / norm;
       ++clipped;
     }

@@ -1,13 +1,14 @@
 // The authors' gradient law for simple cases (setup.md "Gradient law"):
 //
 //   velocity of contact c:  v_c = -gain * dL/dy_c,   dL/dy = (Phi^T dL/ds)^T J
-//   action:                 a_c = v_c * dt, clipped to ||a_c|| <= max_speed * dt
+//   action:                 a_c = v_c * dt, clipped to ||a_c|| <= limits.max_action_norm
 //
 // where J = dq/da is the model's deformation Jacobian (evaluated as one vector-Jacobian
 // product, paper eq. 15), Phi the model's marker matrix and dL/ds the loss gradient at the
 // measured markers. Units: L in m^2 (for distance-like features with unit weights), dL/dy in
-// m, gain in 1/s, so gain * dL/dy is a velocity (m/s). The per-contact bound is also capped by
-// the pipeline's ControlLimits::max_action_norm when that is set.
+// m, gain in 1/s, so gain * dL/dy is a velocity (m/s). The per-contact bound is the one the
+// pipeline hands every controller (ControlInput::limits.max_action_norm: min(max_action_norm,
+// max_speed * dt) of the pipeline's `limits:`); the law has no bound of its own.
 #pragma once
 
 #include <memory>
@@ -22,8 +23,7 @@
 namespace softafford::jacobian_transpose {
 
 struct JacobianTransposeOptions {
-  double gain = 1.0;        ///< 1/s
-  double max_speed = 0.02;  ///< m/s, per contact
+  double gain = 1.0;  ///< 1/s
   JacobianMode mode = JacobianMode::Static;
 };
 

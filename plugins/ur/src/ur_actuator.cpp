@@ -92,7 +92,8 @@ void UrActuator::configureContacts(int dimension, const Vector& rest) {
   if (rest.size() != dimension)
     throw params_.error("one ur actuator drives exactly one contact (one arm), got " +
                             std::to_string(rest.size() / dimension) +
-                            ": give each arm its own actuator with `contacts: [i]`",
+                            ": give each arm its own actuator and its contact in "
+                            "`actuator_contacts: [[0], [1], ...]`",
                         "ur");
   frame_ = ArmFrame(rotation_, translation_, dimension, plane_origin_, plane_x_, plane_y_);
   rest_ = rest;

@@ -6,8 +6,8 @@
 // was applied, so its state mirrors the commanded motion; they may query its Jacobians,
 // strains and VJPs, but must not step it.
 //
-// The core's safety filter clamps and checks whatever a controller returns; controllers
-// should still honour `limits` themselves (an MPC constrains on them).
+// `limits` is the pipeline's `limits:` section; max_action_norm there is the per-step bound
+// min(max_action_norm, max_speed * dt). The safety filter clamps every action to it.
 #pragma once
 
 #include <optional>
@@ -22,8 +22,8 @@ namespace softafford {
 class DeformationModel;
 
 struct ControlLimits {
-  double max_action_norm = 0.0;       ///< per contact per step, m (Euclidean norm)
-  std::optional<StrainLimit> strain;  ///< per-element strain bounds, if the task sets them
+  double max_action_norm = 0.0;       ///< m per contact per step, the bound above (0: none)
+  std::optional<StrainLimit> strain;  ///< limits.strain_limit, if the task sets one
 };
 
 /// Everything a controller may use in one step. Sizes: d dimension, e markers, l contacts,

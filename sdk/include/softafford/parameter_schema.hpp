@@ -158,8 +158,8 @@ class ParameterSchema {
 
   /// Keys that may appear without being parameters (e.g. "plugin" in a plugin section).
   void allowKey(std::string key) { extra_keys_.push_back(std::move(key)); }
-  /// Appends copies of `other`'s specs (used by the core to add the keys it reads inside a
-  /// plugin section, e.g. a controller's max_action_norm). Defined in parameter_merge.cpp.
+  /// Appends `other`'s specs and allowed keys; a key both declare is never resolved silently:
+  /// throws std::invalid_argument naming it (`*this` unchanged). In parameter_merge.cpp.
   void merge(const ParameterSchema& other);
 
   const std::vector<ParameterSpec>& specs() const { return specs_; }

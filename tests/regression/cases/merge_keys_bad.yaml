@@ -47,8 +47,9 @@ features:
 controller:
   plugin: jacobian_transpose
   gain: 500.0
-  max_speed: 0.02
   jacobian: static
+
+limits:
   max_action_norm: 2.0e-4
 
 output:

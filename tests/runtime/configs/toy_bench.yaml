@@ -7,13 +7,13 @@ sensor:
   drop_every: 2
 actuators:
   - plugin: test_actuator
-    contacts: [0]
   - plugin: test_actuator
-    contacts: [1]
+actuator_contacts: [[0], [1]]
 contacts: [{position: [0.0, 0.05]}, {position: [0.1, 0.05]}]
 markers: [{position: [0.05, 0.05]}, {position: [0.05, 0.08]}]
 features:
   - plugin: test_feature
 controller:
   plugin: test_controller
+limits:
   max_action_norm: 0.0005

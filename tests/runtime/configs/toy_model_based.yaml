@@ -20,4 +20,5 @@ controller:
   plugin: test_controller
   use_model: true
   gain: 0.5
+limits:
   max_action_norm: 0.001

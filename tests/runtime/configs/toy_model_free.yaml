@@ -13,4 +13,5 @@ features:
 controller:
   plugin: test_controller
   gain: 0.5
+limits:
   max_action_norm: 0.001

@@ -1,6 +1,9 @@
 // Test-only Controller: gradient descent on the loss, through the model's VJP
 // (use_model: true) or model-free (each contact moves against the mean marker gradient),
-// with injected bad actions (oversize, NaN) for safety-filter tests.
+// with injected bad actions (oversize, NaN) for safety-filter tests, and a fault that reports
+// the limits the core handed it (report_limits).
+#include <cstdio>
+
 #include "softafford/plugin.hpp"
 
 namespace softafford::testing_plugins {
@@ -10,9 +13,11 @@ std::shared_ptr<const ParameterSchema> schema() {
   auto s = std::make_shared<ParameterSchema>();
   s->boolean("use_model").defaultValue(false).doc("descend through the model's VJP");
   s->real("gain").defaultValue(0.5).greaterThan(0).doc("step = -gain * gradient");
-  s->choice("inject", {"none", "oversize", "nan"})
+  s->choice("inject", {"none", "oversize", "nan", "report_limits"})
       .defaultValue("none")
-      .doc("return a bad action from step inject_after on");
+      .doc(
+          "return a bad action from step inject_after on (report_limits: throw a fault naming "
+          "ControlInput::limits)");
   s->integer("inject_after").defaultValue(0).min(0).doc("first step with the injected action");
   return s;
 }
@@ -39,6 +44,21 @@ class GradientController final : public Controller {
       Vector mean = Vector::Zero(d);
       for (int i = 0; i < e; ++i) mean += dL_ds.segment(d * i, d) / e;
       for (int j = 0; j < l; ++j) action.segment(d * j, d) = -gain_ * mean;
+    }
+    if (in.step >= inject_after_ && inject_ == "report_limits") {
+      char text[200];
+      std::snprintf(text, sizeof(text), "limits: max_action_norm %.17g, strain ",
+                    in.limits.max_action_norm);
+      std::string report = text;
+      if (in.limits.strain) {
+        std::snprintf(text, sizeof(text), "%s [%.17g, %.17g]",
+                      strainMeasureName(in.limits.strain->measure), in.limits.strain->min,
+                      in.limits.strain->max);
+        report += text;
+      } else {
+        report += "none";
+      }
+      throw RuntimeFault(report);
     }
     if (in.step >= inject_after_) {
       if (inject_ == "oversize") action.setConstant(1.0);

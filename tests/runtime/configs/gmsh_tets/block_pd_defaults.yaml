@@ -30,4 +30,6 @@ controller:
   plugin: jacobian_transpose
   gain: 300.0
   jacobian: static
+limits:                              # per step: min(5e-4, 0.02 m/s * dt) = 2e-4 m
   max_action_norm: 5.0e-4
+  max_speed: 0.02
