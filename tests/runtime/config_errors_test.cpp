@@ -298,13 +298,13 @@ TEST(ConfigErrors, BadLimitValuesAreLocated) {
   Checked huge =
       check(replaceLine(replaceLine(kValid, 18, "limits: {max_speed: 1.0e308}"), 3, "dt: 10.0"));
   expectError(huge, huge.file + ":18:21: error: limits.max_speed (pipeline)",
-              "max_speed * dt = inf m is not a usable bound per step; give max_action_norm");
+              "max_speed * dt = .inf m is not a usable bound per step; give max_action_norm");
 }
 
 TEST(ConfigErrors, TheActuatorContactMapIsChecked) {
   auto with = [](const std::string& map) { return replaceLine(kBench, 9, map); };
   Checked missing = check(with("#"));
-  expectError(missing, missing.file + ":6:1: error: actuators (pipeline)",
+  expectError(missing, missing.file + ":7:3: error: actuators (pipeline)",
               "2 actuators: say which contacts each drives with `actuator_contacts:`");
   Checked short_map = check(with("actuator_contacts: [[0, 1]]"));
   expectError(short_map, short_map.file + ":9:20: error: actuator_contacts (pipeline)",

@@ -186,6 +186,32 @@ TEST(Cli, PluginsListsKindsAndRefusesBrokenOnesClearly) {
   EXPECT_NE(described.out.find("default 0.5"), std::string::npos) << described.out;
 }
 
+TEST(Cli, PluginsNameShowsTheKeysTheCoreReadsForItsKindAndWhereTheyLive) {
+  auto describe = [](const std::string& name) {
+    auto r = test::runCli({"plugins", name, "--plugin-path", TEST_PLUGIN_DIR});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.out;
+  };
+  const std::string controller = describe("test_controller");
+  for (const char* key : {"limits.max_action_norm", "limits.max_speed", "limits.strain_limit"})
+    EXPECT_NE(controller.find(key), std::string::npos) << key << "\n" << controller;
+  EXPECT_NE(controller.find("ControlInput::limits.max_action_norm"), std::string::npos);
+  EXPECT_NE(describe("test_world").find("limits.sensor_timeout"), std::string::npos);
+  EXPECT_NE(describe("test_sensor").find("limits.sensor_timeout"), std::string::npos);
+  EXPECT_NE(describe("test_actuator").find("actuator_contacts"), std::string::npos);
+  EXPECT_EQ(describe("test_feature").find("core keys"), std::string::npos);  // none for features
+  auto json =
+      test::runCli({"plugins", "test_controller", "--json", "--plugin-path", TEST_PLUGIN_DIR});
+  ASSERT_EQ(json.status, 0) << json.err;
+  YAML::Node doc = YAML::Load(json.out);
+  std::vector<std::string> names;
+  for (const auto& key : doc["core_keys"]) names.push_back(key["name"].as<std::string>());
+  EXPECT_EQ(names, (std::vector<std::string>{"limits.max_action_norm", "limits.max_speed",
+                                             "limits.strain_limit"}));
+  EXPECT_EQ(doc["core_keys"][1]["unit"].as<std::string>(), "m/s");
+  EXPECT_EQ(doc["core_keys"][1]["formerly_in_section"].as<std::string>(), "max_speed");
+}
+
 }  // namespace
 }  // namespace softafford
 
