@@ -209,15 +209,12 @@ TEST(ConfigErrors, ListElementKeysViaSetGetASuggestion) {
 // plugin section says where its key went.
 TEST(ConfigErrors, OldSpellingsOfTheLimitsSayWhereTheKeyWent) {
   const std::string moved = "` moved to the pipeline's `limits:` section (limits.";
-  Checked norm = check(replaceLine(kValid, 16, "  max_action_norm: 0.001"));
-  expectError(norm, norm.file + ":16:3: error: controller.max_action_norm (test_controller)",
-              "`max_action_norm" + moved + "max_action_norm)");
-  Checked strain = check(replaceLine(kValid, 16, "  strain_limit: {max: 1.4}"));
-  expectError(strain, strain.file + ":16:3: error: controller.strain_limit (test_controller)",
-              "`strain_limit" + moved + "strain_limit)");
-  Checked speed = check(replaceLine(kValid, 16, "  max_speed: 0.02"));
-  expectError(speed, speed.file + ":16:3: error: controller.max_speed (test_controller)",
-              "`max_speed" + moved + "max_speed)");
+  for (const std::string key : {"max_action_norm", "strain_limit", "max_speed"}) {
+    const std::string value = key == "strain_limit" ? "{max: 1.4}" : "0.001";
+    const Checked c = check(replaceLine(kValid, 16, "  " + key + ": " + value));
+    expectError(c, c.file + ":16:3: error: controller." + key + " (test_controller)",
+                "`" + key + moved + key + ")");
+  }
   Checked world = check(replaceLine(kValid, 8, "  plugin: test_world\n  sensor_timeout: 0.5"));
   expectError(world, world.file + ":9:3: error: world.sensor_timeout (test_world)",
               "`sensor_timeout" + moved + "sensor_timeout)");
@@ -278,22 +275,18 @@ TEST(ConfigErrors, TheLimitsNeedABoundOnTheMotion) {
 }
 
 TEST(ConfigErrors, BadLimitValuesAreLocated) {
+  auto expectAt = [](const std::string& limits, const std::string& where, const std::string& what) {
+    const Checked c = check(replaceLine(kValid, 18, limits));
+    expectError(c, c.file + ":18:" + where + " (pipeline)", what);
+  };
   const std::string line = "limits: {max_action_norm: 2.0e-4, ";
-  Checked negative = check(replaceLine(kValid, 18, "limits: {max_action_norm: -1.0}"));
-  expectError(negative, negative.file + ":18:27: error: limits.max_action_norm (pipeline)",
-              "expected > 0");
-  Checked timeout = check(replaceLine(kValid, 18, line + "sensor_timeout: 0}"));
-  expectError(timeout, timeout.file + ":18:51: error: limits.sensor_timeout (pipeline)",
-              "expected > 0");
-  Checked strain = check(replaceLine(kValid, 18, line + "strain_limit: {min: 2.0, max: 1.0}}"));
-  expectError(strain, strain.file + ":18:49: error: limits.strain_limit (pipeline)",
-              "expected min < max, got min 2.000000 and max 1.000000");
-  Checked measure = check(replaceLine(kValid, 18, line + "strain_limit: {measure: volume}}"));
-  expectError(measure, measure.file + ":18:59: error: limits.strain_limit.measure (pipeline)",
-              "volume");
-  Checked typo = check(replaceLine(kValid, 18, line + "max_sped: 0.02}"));
-  expectError(typo, typo.file + ":18:35: error: limits.max_sped (pipeline)",
-              "did you mean 'max_speed'");
+  expectAt("limits: {max_action_norm: -1.0}", "27: error: limits.max_action_norm", "expected > 0");
+  expectAt(line + "sensor_timeout: 0}", "51: error: limits.sensor_timeout", "expected > 0");
+  expectAt(line + "strain_limit: {min: 2.0, max: 1.0}}", "49: error: limits.strain_limit",
+           "expected min < max, got min 2.000000 and max 1.000000");
+  expectAt(line + "strain_limit: {measure: volume}}", "59: error: limits.strain_limit.measure",
+           "volume");
+  expectAt(line + "max_sped: 0.02}", "35: error: limits.max_sped", "did you mean 'max_speed'");
   // max_speed * dt overflows: no usable bound per step.
   Checked huge =
       check(replaceLine(replaceLine(kValid, 18, "limits: {max_speed: 1.0e308}"), 3, "dt: 10.0"));
@@ -306,21 +299,27 @@ TEST(ConfigErrors, TheActuatorContactMapIsChecked) {
   Checked missing = check(with("#"));
   expectError(missing, missing.file + ":7:3: error: actuators (pipeline)",
               "2 actuators: say which contacts each drives with `actuator_contacts:`");
-  Checked short_map = check(with("actuator_contacts: [[0, 1]]"));
-  expectError(short_map, short_map.file + ":9:20: error: actuator_contacts (pipeline)",
-              "expected one list of contact indices per actuators entry (2)");
-  Checked twice = check(with("actuator_contacts: [[0], [0]]"));
-  expectError(twice, twice.file + ":9:27: error: actuator_contacts[1][0] (pipeline)",
-              "contact 0 is already driven by actuator 0");
-  Checked beyond = check(with("actuator_contacts: [[0], [2]]"));
-  expectError(beyond, beyond.file + ":9:27: error: actuator_contacts[1][0] (pipeline)",
-              "contact 2 does not exist (the pipeline has 2)");
-  Checked empty = check(with("actuator_contacts: [[0, 1], []]"));
-  expectError(empty, empty.file + ":9:29: error: actuator_contacts[1] (pipeline)",
-              "expected the non-empty list of contact indices actuators[1] drives");
-  Checked word = check(with("actuator_contacts: [[0], [one]]"));
-  expectError(word, word.file + ":9:27: error: actuator_contacts[1][0] (pipeline)",
-              "expected a contact index (an integer >= 0)");
+  struct Case {
+    const char* map;
+    const char* where;
+    const char* what;
+  };
+  const Case cases[] = {
+      {"actuator_contacts: [[0, 1]]", ":9:20: error: actuator_contacts (pipeline)",
+       "expected one list of contact indices per actuators entry (2)"},
+      {"actuator_contacts: [[0], [0]]", ":9:27: error: actuator_contacts[1][0] (pipeline)",
+       "contact 0 is already driven by actuator 0"},
+      {"actuator_contacts: [[0], [2]]", ":9:27: error: actuator_contacts[1][0] (pipeline)",
+       "contact 2 does not exist (the pipeline has 2)"},
+      {"actuator_contacts: [[0, 1], []]", ":9:29: error: actuator_contacts[1] (pipeline)",
+       "expected the non-empty list of contact indices actuators[1] drives"},
+      {"actuator_contacts: [[0], [one]]", ":9:27: error: actuator_contacts[1][0] (pipeline)",
+       "expected a contact index (an integer >= 0)"},
+  };
+  for (const Case& c : cases) {
+    Checked checked = check(with(c.map));
+    expectError(checked, checked.file + c.where, c.what);
+  }
   Checked unowned =
       check(kBench, {"--set",
                      "contacts=[{position: [0.0, 0.05]}, {position: [0.1, 0.05]}, {position: "
