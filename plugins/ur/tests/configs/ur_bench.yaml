@@ -1,4 +1,4 @@
-# Two ur arms against two fake controllers (tests/ur/ur_run_test.cpp sets the ports): a
+# Two ur arms against two fake controllers (plugins/ur/tests/ur_run_test.cpp sets the ports): a
 # model-less bench pipeline with the test sensor (markers at rest), so every step moves each
 # contact by limits.max_action_norm along tissue +x = base +y of its arm.
 name: ur_bench
