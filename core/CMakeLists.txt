@@ -28,3 +28,6 @@ set_target_properties(softafford PROPERTIES
   BUILD_RPATH_USE_ORIGIN ON
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS softafford RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# SoftAfford::testing, for plugin authors' unit tests (plugins by name from YAML snippets).
+add_subdirectory(testing)

@@ -1,0 +1,138 @@
+// softafford::testing::PluginLoader: the core's plugin registry and YAML reader behind a
+// small interface for plugin authors' unit tests (libsoftafford_testing.so).
+#include "softafford/testing/plugin_loader.hpp"
+
+#include <dlfcn.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "plugin_registry.hpp"
+#include "softafford/actuator.hpp"
+#include "softafford/affordance_metric.hpp"
+#include "softafford/config_error.hpp"
+#include "softafford/controller.hpp"
+#include "softafford/deformation_model.hpp"
+#include "softafford/feature_descriptor.hpp"
+#include "softafford/sensor_source.hpp"
+#include "softafford/simulated_world.hpp"
+#include "yaml_value.hpp"
+
+namespace fs = std::filesystem;
+
+namespace softafford::testing {
+namespace {
+
+/// Warnings and errors to stderr; the loader's "loaded ..." notes are dropped.
+class QuietLogger : public Logger {
+ public:
+  void log(LogLevel level, const std::string& source, const std::string& message) override {
+    if (level == LogLevel::Warning || level == LogLevel::Error)
+      std::fprintf(stderr, "[%s] %s\n", source.c_str(), message.c_str());
+  }
+};
+
+/// <libdir>/softafford/plugins, <libdir> being where this library is (the install prefix's
+/// or the build tree's lib folder: both hold the plugins in the same place).
+std::string installedPluginDir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&installedPluginDir), &info) == 0 || !info.dli_fname)
+    return {};
+  return (fs::path(info.dli_fname).parent_path() / SOFTAFFORD_PLUGIN_DIR_FROM_LIBDIR)
+      .lexically_normal()
+      .string();
+}
+
+std::vector<std::string> searchPathFor(std::vector<std::string> directories) {
+  if (const char* env = std::getenv("SOFTAFFORD_PLUGIN_PATH")) directories.emplace_back(env);
+  std::vector<std::string> path = core::PluginRegistry::defaultSearchPath(directories);
+  // defaultSearchPath() ends with the directory next to the running executable, which for a
+  // test executable is no SoftAfford directory: use this library's instead.
+  const std::string own = core::PluginRegistry::executablePluginDir();
+  if (!path.empty() && path.back() == own) path.pop_back();
+  const std::string installed = installedPluginDir();
+  if (!installed.empty()) path.push_back(installed);
+  return path;
+}
+
+/// Parses a snippet, assigns its key paths under `key_path` and checks it names a plugin.
+Value parseSection(const std::string& yaml, const std::string& key_path) {
+  Value section = parseYaml(yaml);
+  section.assignPaths(key_path);
+  return section;
+}
+
+}  // namespace
+
+Value parseYaml(const std::string& yaml, const std::string& source_name) {
+  return core::parseYamlString(yaml, source_name);
+}
+
+Value validatedSection(const ParameterSchema& schema, const std::string& yaml,
+                       const std::string& plugin_name, const std::string& key_path) {
+  Value section = parseSection(yaml, key_path);
+  ParameterSchema with_plugin = schema;
+  with_plugin.allowKey("plugin");
+  std::vector<Diagnostic> diagnostics;
+  with_plugin.validate(section, plugin_name, diagnostics, fs::current_path().string());
+  if (!diagnostics.empty()) throw ConfigError(diagnostics);
+  return section;
+}
+
+struct PluginLoader::Impl {
+  explicit Impl(std::vector<std::string> directories)
+      : registry(searchPathFor(std::move(directories)), logger) {
+    registry.context().config_dir = fs::current_path().string();
+  }
+  QuietLogger logger;
+  core::PluginRegistry registry;
+};
+
+PluginLoader::PluginLoader(std::vector<std::string> directories)
+    : impl_(std::make_unique<Impl>(std::move(directories))) {}
+
+PluginLoader::~PluginLoader() = default;
+
+const std::vector<std::string>& PluginLoader::searchPath() const {
+  return impl_->registry.searchPath();
+}
+
+std::vector<std::string> PluginLoader::availableNames() const {
+  return impl_->registry.availableNames();
+}
+
+PluginContext& PluginLoader::context() {
+  return impl_->registry.context();
+}
+
+Value PluginLoader::section(const std::string& yaml, PluginKind kind, const std::string& key_path) {
+  Value section = parseSection(yaml, key_path);
+  std::vector<Diagnostic> diagnostics;
+  impl_->registry.validateSection(section, kind, diagnostics, context().config_dir);
+  if (!diagnostics.empty()) throw ConfigError(diagnostics);
+  return section;
+}
+
+std::shared_ptr<void> PluginLoader::createRaw(const std::string& yaml, PluginKind kind,
+                                              const std::string& key_path) {
+  return impl_->registry.createRaw(section(yaml, kind, key_path), kind);
+}
+
+// One instantiation per interface: the only place that maps an interface to its kind.
+#define SOFTAFFORD_TESTING_CREATE(INTERFACE, KIND)                                          \
+  template <>                                                                               \
+  std::shared_ptr<INTERFACE> PluginLoader::create<INTERFACE>(const std::string& yaml,       \
+                                                             const std::string& key_path) { \
+    return std::static_pointer_cast<INTERFACE>(createRaw(yaml, KIND, key_path));            \
+  }
+SOFTAFFORD_TESTING_CREATE(DeformationModel, PluginKind::DeformationModel)
+SOFTAFFORD_TESTING_CREATE(FeatureDescriptor, PluginKind::FeatureDescriptor)
+SOFTAFFORD_TESTING_CREATE(AffordanceMetric, PluginKind::AffordanceMetric)
+SOFTAFFORD_TESTING_CREATE(Controller, PluginKind::Controller)
+SOFTAFFORD_TESTING_CREATE(SensorSource, PluginKind::SensorSource)
+SOFTAFFORD_TESTING_CREATE(Actuator, PluginKind::Actuator)
+SOFTAFFORD_TESTING_CREATE(SimulatedWorld, PluginKind::SimulatedWorld)
+#undef SOFTAFFORD_TESTING_CREATE
+
+}  // namespace softafford::testing
