@@ -4,9 +4,11 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 
 #include "plugin_registry.hpp"
 #include "softafford/actuator.hpp"
@@ -44,19 +46,27 @@ std::string installedPluginDir() {
       .string();
 }
 
+/// `directories`, SOFTAFFORD_PLUGIN_PATH, then the installed plugins: absolute, normalised,
+/// repeats dropped (as PluginRegistry::defaultSearchPath does for the CLI, whose last entry,
+/// next to the running executable, means nothing for a test executable).
 std::vector<std::string> searchPathFor(std::vector<std::string> directories) {
   if (const char* env = std::getenv("SOFTAFFORD_PLUGIN_PATH")) directories.emplace_back(env);
-  std::vector<std::string> path = core::PluginRegistry::defaultSearchPath(directories);
-  // defaultSearchPath() ends with the directory next to the running executable, which for a
-  // test executable is no SoftAfford directory: use this library's instead.
-  const std::string own = core::PluginRegistry::executablePluginDir();
-  if (!path.empty() && path.back() == own) path.pop_back();
-  const std::string installed = installedPluginDir();
-  if (!installed.empty()) path.push_back(installed);
+  directories.push_back(installedPluginDir());
+  std::vector<std::string> path;
+  for (const auto& entry : directories) {
+    std::stringstream parts(entry);
+    for (std::string dir; std::getline(parts, dir, ':');) {
+      if (dir.empty()) continue;
+      std::error_code ec;
+      const fs::path absolute = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+      if (!ec) dir = absolute.string();
+      if (std::find(path.begin(), path.end(), dir) == path.end()) path.push_back(dir);
+    }
+  }
   return path;
 }
 
-/// Parses a snippet, assigns its key paths under `key_path` and checks it names a plugin.
+/// Parses a snippet and assigns its key paths under `key_path`.
 Value parseSection(const std::string& yaml, const std::string& key_path) {
   Value section = parseYaml(yaml);
   section.assignPaths(key_path);
