@@ -60,6 +60,8 @@ controller:
   plugin: damped_least_squares    # from the example's build folder (--plugin-path)
   damping: 0.01                   # lambda (distance features: J_k is m/m, lambda is unitless)
   gain: 1.0                       # the whole damped Gauss-Newton step each control step
+
+limits:
   max_action_norm: 2.0e-4         # m per contact per step, as pretension_jt (2 cm/s)
 
 output:
