@@ -8,8 +8,8 @@
 
 #include "feature_stack.hpp"
 #include "pipeline_config.hpp"
+#include "run_settings.hpp"
 #include "softafford/plugin.hpp"
-#include "stop_criteria.hpp"
 
 namespace softafford::core {
 
@@ -20,6 +20,8 @@ struct ActuatorBinding {
   std::string name;
 };
 
+/// Every field is typed at build time: the run reads no YAML (`config` is kept for
+/// config.resolved.yaml and the summary's provenance only).
 struct Pipeline {
   PipelineConfig config;
   std::string name;
@@ -34,7 +36,7 @@ struct Pipeline {
   std::shared_ptr<Controller> controller;
   std::shared_ptr<AffordanceMetric> affordance;  ///< optional
   FeatureStack features;
-  std::optional<StopCriteria> stop;  ///< the `stop:` criteria, checked against the features
+  RunSettings run;  ///< output, target latching, affordance radius, stop criteria
 
   NodeList contact_nodes;  ///< model nodes of the contacts (empty without a model)
   Vector contact_rest;     ///< d*l rest positions of the contacts, m
@@ -53,11 +55,11 @@ struct Pipeline {
 NodeList resolveContactNodes(const DeformationModel& model, const Value& contacts,
                              Vector* rest_positions = nullptr);
 
-/// Builds every plugin of a validated config and wires contacts, markers and features, then
-/// makes every check `run` makes before its first step (stop criteria against the feature
-/// components, the controller's reset(), the features at the markers' rest positions), so
-/// that `validate` and `run` reject the same pipelines. Throws ConfigError (anchored in the
-/// YAML) or RuntimeFault.
+/// Builds every plugin of a validated config and wires contacts, markers and features, reads
+/// the run settings (RunSettings), then makes every check `run` makes before its first step (stop
+/// criteria against the feature components, the controller's reset(), the features at the markers'
+/// rest positions), so that `validate` and `run` reject the same pipelines. Throws ConfigError
+/// (anchored in the YAML) or RuntimeFault.
 std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& registry);
 
 }  // namespace softafford::core

@@ -26,7 +26,7 @@ SafetyVerdict SafetyFilter::apply(Vector& action) const {
     const double norm = displacement.norm();
     if (norm > max_norm_) {
       displacement *= max_norm_ / norm;
-      ++verdict.clamped_contacts;
+      if (norm > max_norm_ * (1.0 + kCountTolerance)) ++verdict.clamped_contacts;
     }
   }
   return verdict;

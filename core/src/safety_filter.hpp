@@ -15,8 +15,17 @@ struct SafetyVerdict {
 
 /// Checks a proposed action (d*l, m): rejects NaN/Inf and a wrong size, and clamps each
 /// contact's displacement to `max_norm` (m), keeping its direction.
+///
+/// A displacement a controller already scaled to the limit (a *= max_norm / |a|) may come
+/// out an ulp above it: it is rescaled like any other, but counted in `clamped_contacts`
+/// only when it exceeds the limit by more than kCountTolerance (relative), so that the
+/// count says how often the controller asked for more than the limit.
 class SafetyFilter {
  public:
+  /// Relative excess over max_norm below which a clamp is rounding, not counted (1e-9:
+  /// far above the ~1e-16 of a rescaled vector, far below any physical excess).
+  static constexpr double kCountTolerance = 1e-9;
+
   SafetyFilter(int dimension, int contacts, double max_norm);
   SafetyVerdict apply(Vector& action) const;
   /// Sensor data older than `timeout` (s) at time `now`, or none at all, is a fault.

@@ -18,6 +18,8 @@ namespace softafford::core {
 /// (`fixed_duration: true`): it counts as achieved when it reaches max_steps.
 class StopCriteria {
  public:
+  /// No criterion and not fixed-duration (the run ends at max_steps, not achieved).
+  StopCriteria() = default;
   /// Throws ConfigError at `feature_error_below` if its size is neither 1 nor feature_size.
   StopCriteria(const Value& stop_section, int feature_size);
   /// The name of the criterion that is met, or nullopt.

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 namespace softafford::core {
@@ -31,6 +32,37 @@ TEST(SafetyFilterUnit, RejectsNonFiniteAndWrongSize) {
   Vector wrong(3);
   wrong.setZero();
   EXPECT_FALSE(filter.apply(wrong).ok);
+}
+
+TEST(SafetyFilterUnit, AnActionAControllerScaledToTheLimitIsNotCountedOnePercentOverIs) {
+  // A controller that saturates scales a_c *= limit / |a_c| (jacobian_transpose does): in
+  // floating point |a_c| then lands an ulp above the limit for some directions. Those are
+  // rounding, not clamps. The directions below include such ones (asserted, so that the
+  // check cannot pass vacuously: measured 80 of 400 directions land above the limit).
+  const double limit = 2e-4;
+  SafetyFilter filter(2, 1, limit);
+  int above_by_rounding = 0;
+  for (int k = 0; k < 400; ++k) {
+    Vector action(2);
+    action << std::cos(0.0157 * k) * (1.0 + k), std::sin(0.0157 * k) * (3.0 + 0.5 * k);
+    action *= limit / action.norm();
+    if (action.norm() > limit) ++above_by_rounding;
+    const Vector before = action;
+    const SafetyVerdict verdict = filter.apply(action);
+    EXPECT_TRUE(verdict.ok);
+    EXPECT_EQ(verdict.clamped_contacts, 0) << "direction " << k;
+    EXPECT_NEAR(action.norm(), limit, 1e-18);
+    EXPECT_NEAR((action - before).norm(), 0.0, 1e-18);
+  }
+  EXPECT_GT(above_by_rounding, 0);
+  // 1 % over the limit is a real clamp: counted, and scaled back to the limit.
+  Vector over(2);
+  over << 0.6, 0.8;
+  over *= 1.01 * limit;
+  const SafetyVerdict verdict = filter.apply(over);
+  EXPECT_EQ(verdict.clamped_contacts, 1);
+  EXPECT_NEAR(over.norm(), limit, 1e-18);
+  EXPECT_NEAR(over[0], 0.6 * limit, 1e-18);
 }
 
 TEST(SafetyFilterUnit, SensorAge) {
