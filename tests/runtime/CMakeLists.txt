@@ -44,3 +44,4 @@ foreach(src ${runtime_tests})
                    softafford_plugin_wrongname softafford_plugin_borrowed)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+target_link_libraries(model_stage_test PRIVATE softafford_test_support)  # StateHoldingModel

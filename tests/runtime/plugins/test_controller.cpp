@@ -1,6 +1,9 @@
 // Test-only Controller: gradient descent on the loss, through the model's VJP
 // (use_model: true) or model-free (each contact moves against the mean marker gradient),
-// with injected bad actions (oversize, NaN) for safety-filter tests.
+// with injected bad actions (oversize, NaN) for safety-filter tests, and an optional status
+// line (`status`) for the log's controller_status.csv.
+#include <cstdio>
+
 #include "softafford/plugin.hpp"
 
 namespace softafford::testing_plugins {
@@ -14,6 +17,8 @@ std::shared_ptr<const ParameterSchema> schema() {
       .defaultValue("none")
       .doc("return a bad action from step inject_after on");
   s->integer("inject_after").defaultValue(0).min(0).doc("first step with the injected action");
+  s->string("status").defaultValue("").doc(
+      "if set, lastStatus() is \"<status> step <k>, |a| <norm> m\" (empty: no status)");
   return s;
 }
 
@@ -23,7 +28,8 @@ class GradientController final : public Controller {
       : use_model_(params.getBool("use_model")),
         gain_(params.getReal("gain")),
         inject_(params.getString("inject")),
-        inject_after_(static_cast<int>(params.getInt("inject_after"))) {}
+        inject_after_(static_cast<int>(params.getInt("inject_after"))),
+        status_prefix_(params.getString("status")) {}
   bool requiresModel() const override { return use_model_; }
   Vector computeAction(const ControlInput& in) override {
     const int d = in.dimension, l = in.contact_count;
@@ -44,14 +50,21 @@ class GradientController final : public Controller {
       if (inject_ == "oversize") action.setConstant(1.0);
       if (inject_ == "nan") action[0] = std::numeric_limits<double>::quiet_NaN();
     }
+    if (!status_prefix_.empty()) {
+      char norm[32];
+      std::snprintf(norm, sizeof(norm), "%.3e", action.norm());
+      status_ = status_prefix_ + " step " + std::to_string(in.step) + ", |a| " + norm + " m";
+    }
     return action;
   }
+  std::string lastStatus() const override { return status_; }
 
  private:
   bool use_model_;
   double gain_;
   std::string inject_;
   int inject_after_;
+  std::string status_prefix_, status_;
 };
 
 }  // namespace
