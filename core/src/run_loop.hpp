@@ -1,4 +1,6 @@
-// The run loop: sense -> features -> control -> safety filter -> actuate -> log, once per dt.
+// The run loop: paces the control steps of a StageSequence (sense -> features -> control ->
+// safety -> actuate -> model -> world -> log, stage_sequence.hpp), once per dt, and handles
+// faults and interrupts.
 #pragma once
 
 #include <optional>

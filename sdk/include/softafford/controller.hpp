@@ -65,7 +65,8 @@ class Controller {
   /// This step's displacement of each contact (d*l, m). Throws RuntimeFault when it cannot
   /// produce one (e.g. its solver failed); the run then stops all actuators.
   virtual Vector computeAction(const ControlInput& input) = 0;
-  /// A one-line status of the last step for the log (solver iterations, ...); may be empty.
+  /// A one-line status of the last step (solver iterations, ...), written to the run's
+  /// controller_status.csv when non-empty (README, outputs); may be empty.
   virtual std::string lastStatus() const { return {}; }
 };
 
