@@ -38,7 +38,7 @@ TEST(SafetyFilterUnit, AnActionAControllerScaledToTheLimitIsNotCountedOnePercent
   // A controller that saturates scales a_c *= limit / |a_c| (jacobian_transpose does): in
   // floating point |a_c| then lands an ulp above the limit for some directions. Those are
   // rounding, not clamps. The directions below include such ones (asserted, so that the
-  // check cannot pass vacuously: measured 80 of 400 directions land above the limit).
+  // check cannot pass vacuously: measured 56 of 400 directions land above the limit).
   const double limit = 2e-4;
   SafetyFilter filter(2, 1, limit);
   int above_by_rounding = 0;
