@@ -1,0 +1,37 @@
+// MpcSolver: solves the linearised MPC problem of paper eqs. 6-8 (mpc_problem.hpp) with NLopt.
+//
+// Scaling: NLopt sees u = x / a_max (so every norm bound is ||u_i,c|| <= 1), the cost divided
+// by a_max^2 times the first step's Gauss-Newton curvature (HorizonCost::curvatureScale, so
+// its Hessian in u is O(1), which SLSQP's identity start of BFGS suits), and every constraint
+// in units of a_max: ||u_i,c||^2 - 1 <= 0, n^T u_i,c / |n| - b / (|n| a_max) <= 0, and the
+// strain rows of strain_rows.hpp. Gradients are analytic (HorizonCost).
+//
+// Outcomes, in order:
+// - strain already outside its bounds at s_0 (infeasible start): the plan is the single action
+//   a_0 minimising the worst predicted bound excess, max_e max(eps_e(a_0) - eps_max, eps_min -
+//   eps_e(a_0)), under the norm and half-space bounds (variables (u_0, t), minimise t, SLSQP);
+//   later actions are 0; infeasible_start = true. Never a NaN.
+// - otherwise NLopt's point if it is feasible (within 10 * constraint_tolerance, min 1e-7);
+// - else the best feasible point any objective evaluation saw (used_best_feasible);
+// - else x scaled toward 0 (which is feasible, all constraints being convex) by bisection
+//   until feasible (scaled_down).
+// Faults: std::invalid_argument for an inconsistent problem (validate()); RuntimeFault when
+// the features fail (rethrown from inside the solver) or NLopt rejects its arguments.
+#pragma once
+
+#include "feature_evaluator.hpp"
+#include "mpc_problem.hpp"
+
+namespace softafford::mpc {
+
+class MpcSolver {
+ public:
+  explicit MpcSolver(MpcSettings settings = {}) : settings_(settings) {}
+  const MpcSettings& settings() const { return settings_; }
+  MpcResult solve(const MpcProblem& problem, const FeatureEvaluator& features) const;
+
+ private:
+  MpcSettings settings_;
+};
+
+}  // namespace softafford::mpc
