@@ -109,8 +109,8 @@ struct MpcResult {
   int active_constraints = 0;       ///< within active_tolerance of their bound at the plan
   double max_violation = 0.0;       ///< largest constraint value at the plan, units of a_max
   bool budget_hit = false;          ///< max_time or max_evaluations stopped the solver
-  bool used_best_feasible = false;  ///< the returned x was infeasible: best feasible iterate
-  bool scaled_down = false;         ///< ... or none: the action scaled toward 0 until feasible
+  bool used_best_feasible = false;  ///< the plan is an earlier feasible iterate (mpc_solver.hpp)
+  bool scaled_down = false;         ///< the plan is an iterate scaled toward 0 until feasible
   /// The strain was already outside its bounds: the plan is the single action that
   /// minimises the worst predicted violation (see MpcSolver), the cost is not optimised.
   bool infeasible_start = false;

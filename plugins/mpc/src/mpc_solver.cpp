@@ -47,9 +47,22 @@ struct Scaled {
   ScaledConstraints constraints;
   double a_max = 0.0, cost_scale = 1.0, feasible_tolerance = 1e-7;
   std::exception_ptr error;
-  Vector best;
+  Vector best, last;  // best feasible iterate, last evaluated iterate
   double best_cost = std::numeric_limits<double>::infinity();
 };
+
+// Largest tau in [0, 1] with tau * u feasible (u = 0 is feasible and every constraint convex,
+// so the feasible part of the segment is [0, tau]), by bisection.
+Vector scaledTowardZero(const ScaledConstraints& constraints, const Vector& u) {
+  if (!u.allFinite()) return Vector::Zero(u.size());
+  if (constraints.count() == 0 || constraints.maxViolation(u) <= 0.0) return u;
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (constraints.maxViolation(mid * u) <= 0.0 ? lo : hi) = mid;
+  }
+  return lo * u;
+}
 
 double objective(unsigned n, const double* u_data, double* grad, void* data) {
   auto* s = static_cast<Scaled*>(data);
@@ -59,6 +72,7 @@ double objective(unsigned n, const double* u_data, double* grad, void* data) {
   const double c = s->cost.evaluate(x, grad != nullptr ? &g : nullptr);
   if (grad != nullptr) Eigen::Map<Vector>(grad, n) = (s->cost_scale * s->a_max) * g;
   const double scaled = s->cost_scale * c;
+  s->last = u;
   if (scaled < s->best_cost && s->constraints.maxViolation(u) <= s->feasible_tolerance) {
     s->best_cost = scaled;
     s->best = u;
@@ -273,29 +287,34 @@ MpcResult MpcSolver::solve(const MpcProblem& p, const FeatureEvaluator& features
   result.budget_hit =
       result.status == NLOPT_MAXTIME_REACHED || result.status == NLOPT_MAXEVAL_REACHED;
 
+  // Candidates: the solver's point if feasible, the best feasible iterate seen (the zero plan
+  // at worst), and the solver's and the last evaluated points scaled toward 0 until feasible
+  // (they differ when a budget stopped the solver): the cheapest feasible one is returned.
   Vector plan = Eigen::Map<const Vector>(u.data(), n);
-  const bool finite = plan.allFinite();
-  const double violation = finite ? (m > 0 ? s.constraints.maxViolation(plan) : 0.0)
-                                  : std::numeric_limits<double>::infinity();
-  if (!(violation <= s.feasible_tolerance)) {
-    // The best feasible iterate (the zero plan at worst) against the solver's point scaled
-    // toward 0 until feasible: the cheaper of the two.
-    Vector scaled = Vector::Zero(n);
-    if (finite) {
-      double lo = 0.0, hi = 1.0;  // lo * plan is feasible
-      for (int k = 0; k < 60; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (s.constraints.maxViolation(mid * plan) <= 0.0 ? lo : hi) = mid;
+  const auto scaledCost = [&](const Vector& v) {
+    return s.cost_scale * s.cost.evaluate(s.a_max * v, nullptr);
+  };
+  const bool returned_feasible =
+      plan.allFinite() && (m == 0 || s.constraints.maxViolation(plan) <= s.feasible_tolerance);
+  double plan_cost = returned_feasible ? scaledCost(plan) : std::numeric_limits<double>::infinity();
+  if (s.best_cost < plan_cost) {
+    plan = s.best;
+    plan_cost = s.best_cost;
+    result.used_best_feasible = true;
+  }
+  if (!returned_feasible || result.budget_hit) {
+    const Vector returned = Eigen::Map<const Vector>(u.data(), n);
+    const Vector last = s.last;
+    for (const Vector* source : {&last, &returned}) {
+      if (source->size() != n) continue;
+      const Vector scaled = scaledTowardZero(s.constraints, *source);
+      const double c = scaledCost(scaled);
+      if (c < plan_cost) {
+        plan = scaled;
+        plan_cost = c;
+        result.scaled_down = true;
+        result.used_best_feasible = false;
       }
-      scaled = lo * plan;
-    }
-    const double scaled_cost = s.cost_scale * s.cost.evaluate(s.a_max * scaled, nullptr);
-    if (scaled_cost < s.best_cost) {
-      plan = scaled;
-      result.scaled_down = true;
-    } else {
-      plan = s.best;
-      result.used_best_feasible = true;
     }
   }
   finish(p, features, s.cost, s.constraints, settings_, s.a_max * plan, result);

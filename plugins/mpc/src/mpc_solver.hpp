@@ -11,10 +11,12 @@
 //   a_0 minimising the worst predicted bound excess, max_e max(eps_e(a_0) - eps_max, eps_min -
 //   eps_e(a_0)), under the norm and half-space bounds (variables (u_0, t), minimise t, SLSQP);
 //   later actions are 0; infeasible_start = true. Never a NaN.
-// - otherwise NLopt's point if it is feasible (within 10 * constraint_tolerance, min 1e-7);
-// - else the best feasible point any objective evaluation saw (used_best_feasible);
-// - else x scaled toward 0 (which is feasible, all constraints being convex) by bisection
-//   until feasible (scaled_down).
+// - otherwise the cheapest feasible (within 10 * constraint_tolerance, min 1e-7, units of
+//   a_max) of: NLopt's point; the best feasible point any objective evaluation saw, the zero
+//   plan at worst (used_best_feasible); and, when NLopt's point is infeasible or a budget
+//   (max_time, max_evaluations) stopped it, NLopt's and the last evaluated points scaled
+//   toward 0 by bisection until feasible (scaled_down; 0 is feasible and every constraint
+//   convex, so this always succeeds).
 // Faults: std::invalid_argument for an inconsistent problem (validate()); RuntimeFault when
 // the features fail (rethrown from inside the solver) or NLopt rejects its arguments.
 #pragma once

@@ -55,8 +55,7 @@ TEST(HorizonCost, GradientMatchesCentralDifferences) {
     const double fd = (cost.evaluate(xp, nullptr) - cost.evaluate(xm, nullptr)) / (2 * h);
     worst = std::max(worst, std::abs(fd - g(i)));
   }
-  // Measured 1.5e-12 against |g| = 1.4e-4 (f is quadratic in x up to the distance's
-  // curvature); bound 1e-9 relative to |g|.
+  // Measured 3.9e-13 against |g| = 8.6e-3 (step 1e-7 m); bound 1e-9 |g|.
   EXPECT_GT(g.norm(), 1e-5);
   EXPECT_LT(worst, 1e-9 * g.norm()) << "worst |fd - analytic| = " << worst;
 }

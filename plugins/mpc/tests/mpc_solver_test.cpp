@@ -81,8 +81,9 @@ TEST(MpcSolver, UnconstrainedLinearFeaturesGiveTheLeastSquaresStep) {
   p.horizon = 3;
   p.discount = 0.8;
   const MpcResult r3 = MpcSolver().solve(p, f);
-  EXPECT_LT((r3.first_action - expected).norm(), 1e-6 * expected.norm());
-  EXPECT_LT(r3.actions.tail(8).norm(), 1e-6 * expected.norm());
+  // Measured 3.8e-12 m and 4.1e-11 m (|a*| = 2.9e-3 m); bound 1e-7 |a*|.
+  EXPECT_LT((r3.first_action - expected).norm(), 1e-7 * expected.norm());
+  EXPECT_LT(r3.actions.tail(8).norm(), 1e-7 * expected.norm());
 }
 
 TEST(MpcSolver, ActiveNormBoundGivesTheScaledDirection) {
@@ -92,8 +93,8 @@ TEST(MpcSolver, ActiveNormBoundGivesTheScaledDirection) {
   const MpcProblem p = directProblem(vec({3e-4, 4e-4, -1e-4, 0.0}), a_max);
   const MpcResult r = MpcSolver().solve(p, kIdentity);
   const Vector expected = vec({0.6 * a_max, 0.8 * a_max, -1e-4, 0.0});
-  // Measured 2e-13 m; bound 1e-10 m (5e-7 of a_max).
-  EXPECT_LT((r.first_action - expected).norm(), 1e-10) << r.first_action.transpose();
+  // Measured 3.4e-16 m; bound 1e-12 m (5e-9 of a_max).
+  EXPECT_LT((r.first_action - expected).norm(), 1e-12) << r.first_action.transpose();
   EXPECT_EQ(r.active_constraints, 1);
   EXPECT_LE(r.max_violation, 1e-7);
 }
@@ -107,12 +108,13 @@ TEST(MpcSolver, BindingHalfSpaceProjectsTheAction) {
   const MpcResult free = MpcSolver().solve(p, kIdentity);
   p.half_spaces.push_back({0, vec({-1.0, 0.0}), 0.0});
   const MpcResult r = MpcSolver().solve(p, kIdentity);
-  EXPECT_LT((r.first_action - vec({0.0, 1e-4, 0.0, 1e-4})).norm(), 1e-10)
+  // Measured 2.4e-17 m; bound 1e-12 m.
+  EXPECT_LT((r.first_action - vec({0.0, 1e-4, 0.0, 1e-4})).norm(), 1e-12)
       << r.first_action.transpose();
   EXPECT_GE(r.active_constraints, 1);
   // Negative control: without the half-space, contact 0 moves to negative x (the scaled
   // direction, x = -a_max * 3 / sqrt(10) = -1.9e-4 m).
-  EXPECT_NEAR(free.first_action(0), -a_max * 3.0 / std::sqrt(10.0), 1e-10);
+  EXPECT_NEAR(free.first_action(0), -a_max * 3.0 / std::sqrt(10.0), 1e-12);
 }
 
 LinearStrain strainWithOneHotElement(int elements) {
@@ -138,15 +140,16 @@ TEST(MpcSolver, BindingStrainBoundStopsTheStretch) {
   const MpcResult free = MpcSolver().solve(p, kIdentity);
   p.strain = strainWithOneHotElement(200);
   const MpcResult r = MpcSolver().solve(p, kIdentity);
-  EXPECT_LT((r.first_action - vec({5e-4, 3e-4, 0.0, 0.0})).norm(), 1e-10)
+  // Measured 2.4e-18 m; bound 1e-12 m.
+  EXPECT_LT((r.first_action - vec({5e-4, 3e-4, 0.0, 0.0})).norm(), 1e-12)
       << r.first_action.transpose() << " " << r.status_name;
   const double eps_after = 1.3 + 100.0 * r.first_action(0);
-  EXPECT_NEAR(eps_after, 1.35, 1e-8);
+  EXPECT_NEAR(eps_after, 1.35, 1e-10);
   EXPECT_GE(r.active_constraints, 1);
   EXPECT_GT(r.strain_rows_pruned, 0);
   EXPECT_FALSE(r.infeasible_start);
   // Negative control: the same problem without the bound stretches element 0 to 1.4.
-  EXPECT_NEAR(1.3 + 100.0 * free.first_action(0), 1.4, 1e-8);
+  EXPECT_NEAR(1.3 + 100.0 * free.first_action(0), 1.4, 1e-10);
 
   // Over three steps the bound holds on the cumulative motion: x-motion in total <= 5e-4.
   p.horizon = 3;
@@ -178,12 +181,13 @@ TEST(MpcSolver, HorizonPlanMatchesTheKnownGreedyPlan) {
   const MpcResult r = MpcSolver().solve(p, f);
   const Vector expected_x = vec({a, a, a, 0.5 * a, 0.0});
   for (int i = 0; i < 5; ++i) {
-    EXPECT_NEAR(r.actions(2 * i), expected_x(i), 1e-9) << "step " << i;
-    EXPECT_NEAR(r.actions(2 * i + 1), 0.0, 1e-9) << "step " << i;
+    // Measured at most 3.7e-14 m; bound 1e-11 m (5e-8 of a_max).
+    EXPECT_NEAR(r.actions(2 * i), expected_x(i), 1e-11) << "step " << i;
+    EXPECT_NEAR(r.actions(2 * i + 1), 0.0, 1e-11) << "step " << i;
   }
   const double expected_cost = 0.5 * std::pow(2.5 * a, 2) + alpha * 0.5 * std::pow(1.5 * a, 2) +
                                alpha * alpha * 0.5 * std::pow(0.5 * a, 2);
-  EXPECT_NEAR(r.cost, expected_cost, 1e-6 * expected_cost);
+  EXPECT_NEAR(r.cost, expected_cost, 1e-9 * expected_cost);  // measured 4e-15 relative
 }
 
 TEST(MpcSolver, DiscountTradesTheFirstStepAgainstLaterOnes) {
@@ -220,8 +224,11 @@ TEST(MpcSolver, DiscountTradesTheFirstStepAgainstLaterOnes) {
   EXPECT_GT((planned.first_action - greedy.first_action).norm(), 0.08 * a)
       << planned.first_action.transpose() << " vs " << greedy.first_action.transpose();
   EXPECT_GT(planned.first_action(0), greedy.first_action(0));
-  EXPECT_LT((planned.first_action - reference.first_action).norm(), 1e-4 * a);
-  EXPECT_LE(planned.cost, reference.cost * (1 + 1e-9));
+  // Measured 1.9e-9 m (9.5e-6 a; the cost is flat to 1e-12 there); bound 3e-5 a.
+  EXPECT_LT((planned.first_action - reference.first_action).norm(), 3e-5 * a)
+      << reference.status_name;
+  // SLSQP stops on ftol_rel between iterates: measured cost 1.6e-8 above COBYLA; bound 5e-8.
+  EXPECT_NEAR(planned.cost, reference.cost, 5e-8 * reference.cost);
 }
 
 TEST(MpcSolver, InfeasibleStartReducesTheWorstViolationFastest) {
@@ -243,15 +250,22 @@ TEST(MpcSolver, InfeasibleStartReducesTheWorstViolationFastest) {
 }
 
 TEST(MpcSolver, EvaluationBudgetStillReturnsAFeasiblePlan) {
+  // Stopped after 5 evaluations (of 32 to converge), the plan is the last iterate scaled
+  // toward 0 until feasible: feasible, and most of the way to the optimum.
   MpcProblem p = directProblem(vec({1e-3, 3e-4, -2e-4, 1e-4}), 2e-4);
   p.horizon = 5;
   p.strain = strainWithOneHotElement(200);
+  const MpcResult converged = MpcSolver().solve(p, kIdentity);
   MpcSettings settings;
-  settings.max_evaluations = 2;
+  settings.max_evaluations = 5;
   const MpcResult r = MpcSolver(settings).solve(p, kIdentity);
   EXPECT_TRUE(r.budget_hit) << r.status_name;
-  EXPECT_LE(r.max_violation, 1e-7);
-  EXPECT_LE(r.cost, r.initial_cost);
+  EXPECT_FALSE(converged.budget_hit);
+  EXPECT_TRUE(r.scaled_down);
+  EXPECT_LE(r.max_violation, 0.0);
+  // Measured cost 1.007e-6 (converged 9.39e-7, no motion 2.85e-6); bound 1.2e-6.
+  EXPECT_LT(r.cost, 1.2e-6);
+  EXPECT_GT(r.cost, converged.cost);
 }
 
 TEST(MpcSolver, FeatureFaultsAndBadSizesAreReported) {
