@@ -1,6 +1,7 @@
-# Every folder here with a CMakeLists.txt is one group of tests. SOFTAFFORD_TEST_GROUPS
-# (a ;-list of folder names) restricts the build to some groups; empty means all.
-set(SOFTAFFORD_TEST_GROUPS "" CACHE STRING "test folders to build (empty: all)")
+# Every folder here with a CMakeLists.txt is one group of tests, and so is every plugin's
+# tests folder (plugins/NAME/tests, the group named NAME). SOFTAFFORD_TEST_GROUPS (a ;-list of
+# group names) restricts the build to some groups; empty means all.
+set(SOFTAFFORD_TEST_GROUPS "" CACHE STRING "test groups to build: tests/ folder or plugin names (empty: all)")
 
 # Header-only helpers that several groups share (tests/support, not a group itself).
 add_library(softafford_test_support INTERFACE)
@@ -15,5 +16,19 @@ foreach(dir ${test_dirs})
   endif()
   if(IS_DIRECTORY "${dir}" AND EXISTS "${dir}/CMakeLists.txt")
     add_subdirectory("${dir}")
+  endif()
+endforeach()
+
+# The plugins' own tests, after the groups above: they may use tests/support and the runtime
+# group's test plugins (TEST_PLUGIN_DIR).
+file(GLOB plugin_dirs LIST_DIRECTORIES true "${PROJECT_SOURCE_DIR}/plugins/*")
+list(SORT plugin_dirs)
+foreach(dir ${plugin_dirs})
+  get_filename_component(group "${dir}" NAME)
+  if(SOFTAFFORD_TEST_GROUPS AND NOT group IN_LIST SOFTAFFORD_TEST_GROUPS)
+    continue()
+  endif()
+  if(EXISTS "${dir}/tests/CMakeLists.txt")
+    add_subdirectory("${dir}/tests" "${PROJECT_BINARY_DIR}/plugins/${group}/tests")
   endif()
 endforeach()

@@ -5,7 +5,4 @@ add_library(softafford_adaptive_impl STATIC src/adaptive_baseline.cpp src/broyde
 target_link_libraries(softafford_adaptive_impl PUBLIC SoftAfford::sdk)
 target_include_directories(softafford_adaptive_impl PUBLIC src)
 set_target_properties(softafford_adaptive_impl PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-if(SOFTAFFORD_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
+# tests/ (GoogleTest) is added by tests/CMakeLists.txt as the test group of this plugin.

@@ -12,7 +12,4 @@ add_library(softafford_mpc_impl STATIC
 target_link_libraries(softafford_mpc_impl PUBLIC SoftAfford::sdk NLopt::nlopt)
 target_include_directories(softafford_mpc_impl PUBLIC src)
 set_target_properties(softafford_mpc_impl PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-if(SOFTAFFORD_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
+# tests/ (GoogleTest) is added by tests/CMakeLists.txt as the test group of this plugin.

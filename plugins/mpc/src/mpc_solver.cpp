@@ -317,6 +317,12 @@ MpcResult MpcSolver::solve(const MpcProblem& p, const FeatureEvaluator& features
       }
     }
   }
+  // SLSQP meets the norm bounds to its tolerance: put every block on the ball exactly (a
+  // relative change below 1e-7, so the other constraints move by as little).
+  for (Index i = 0; i < p.horizon * p.contact_count; ++i) {
+    auto block = plan.segment(i * p.dimension, p.dimension);
+    if (block.norm() > 1.0) block /= block.norm();
+  }
   finish(p, features, s.cost, s.constraints, settings_, s.a_max * plan, result);
   result.solve_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
