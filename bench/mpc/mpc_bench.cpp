@@ -45,11 +45,19 @@ void solveBench(benchmark::State& state, bool prune, bool tight) {
   state.counters["status"] = r.status;
 }
 
-void pruned(benchmark::State& state) { solveBench(state, true, false); }
-void unpruned(benchmark::State& state) { solveBench(state, false, false); }
+void pruned(benchmark::State& state) {
+  solveBench(state, true, false);
+}
+void unpruned(benchmark::State& state) {
+  solveBench(state, false, false);
+}
 // eps_max 1e-3 above the current maximum: strain rows bind within the first step.
-void prunedBinding(benchmark::State& state) { solveBench(state, true, true); }
-void unprunedBinding(benchmark::State& state) { solveBench(state, false, true); }
+void prunedBinding(benchmark::State& state) {
+  solveBench(state, true, true);
+}
+void unprunedBinding(benchmark::State& state) {
+  solveBench(state, false, true);
+}
 
 BENCHMARK(pruned)->Arg(1)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK(unpruned)->Arg(1)->Arg(5)->Arg(10)->Unit(benchmark::kMicrosecond);
