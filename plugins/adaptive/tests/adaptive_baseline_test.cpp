@@ -77,7 +77,7 @@ TEST(AdaptiveBaseline, ClosedLoopWithAStableGainConvergesAndLearnsItsJacobian) {
   settings.gain = 1.0;
   settings.estimator.initial_identity = true;
   const LoopOutcome out = runLoop(settings, 300);
-  // Measured: loss 7.1e-6 -> 0 (exactly, in double); tracking error 1.1e-4 m over the first
+  // Measured: loss 8e-6 -> 0 (exactly, in double); tracking error 9.0e-5 m over the first
   // 20 steps, 0 over the last 20. Bounds: loss below 1e-12 of the start, late error below 1e-9
   // of the early one.
   EXPECT_LT(out.loss, 1e-12 * out.loss0) << "loss " << out.loss;
@@ -96,7 +96,8 @@ TEST(AdaptiveBaseline, AuthorsGainOfTenEndsInATwoCycleAtTheActionBound) {
   AdaptiveSettings settings;
   settings.estimator.initial_identity = true;
   const LoopOutcome out = runLoop(settings, 1000);
-  // Measured: loss 7.1e-6 -> 1.2e-8, stuck; last two actions opposite.
+  // Measured: loss 8e-6 -> 1.1e-8 (1.4e-3 of the start), stuck; last two actions opposite.
+  // Bounds: below 1e-2 of the start (it did approach), above 1e-9 (it did not converge).
   EXPECT_LT(out.loss, 1e-2 * out.loss0);
   EXPECT_GT(out.loss, 1e-9);
   EXPECT_TRUE(out.last_two_opposite);
@@ -108,7 +109,7 @@ TEST(AdaptiveBaseline, AllOnesInitialEstimateNeverLeavesTheAllOnesDirection) {
   // coordinates equally; this plant's target is not on that line, so the loss stalls.
   const LoopOutcome out = runLoop(AdaptiveSettings{}, 1000);
   EXPECT_TRUE(out.actions_all_equal);
-  // Measured: loss 7.5e-6 -> 6.2e-6 (82 %); bound: above 70 % of the start.
+  // Measured: loss 8e-6 -> 6.2e-6 (77 %); bound: above 70 % of the start.
   EXPECT_GT(out.loss, 0.7 * out.loss0);
 }
 

@@ -43,6 +43,27 @@ TEST(BroydenEstimator, GoodBroydenUpdateReproducesTheLastMotion) {
   EXPECT_LT((est.jacobian() * a - p.J_true * a).norm(), 1e-15);
 }
 
+// Probes `est` `updates` times with random actions of scale 2e-4 m on the true Jacobian.
+struct ProbeOutcome {
+  double ratio = 0.0;        // |J_hat - J_true| after / before
+  double prediction0 = 0.0;  // mean relative one-step prediction error before
+  double prediction = 0.0;   // and after
+};
+
+ProbeOutcome probe(BroydenEstimator& est, int updates) {
+  Probe p;
+  ProbeOutcome out;
+  const double e0 = (est.jacobian() - p.J_true).norm();
+  out.prediction0 = p.predictionError(est.jacobian());
+  for (int k = 0; k < updates; ++k) {
+    const Vector a = p.action(2e-4);
+    est.update(p.J_true * a, a);
+  }
+  out.ratio = (est.jacobian() - p.J_true).norm() / e0;
+  out.prediction = p.predictionError(est.jacobian());
+  return out;
+}
+
 TEST(BroydenEstimator, NormalizedUpdateConvergesToTheTrueJacobian) {
   // E <- E (I - a a^T / |a|^2): each probe removes E's component along a; for random probes
   // in R^4, E|E|^2 shrinks by 3/4 per update: after 150, by about (3/4)^75 = 4e-10 in norm.
@@ -51,18 +72,12 @@ TEST(BroydenEstimator, NormalizedUpdateConvergesToTheTrueJacobian) {
   s.gain = 1.0;
   BroydenEstimator est(s);
   est.reset(4, 4);
-  Probe p;
-  const double e0 = (est.jacobian() - p.J_true).norm();
-  const double prediction0 = p.predictionError(est.jacobian());
-  for (int k = 0; k < 150; ++k) {
-    const Vector a = p.action(2e-4);
-    est.update(p.J_true * a, a);
-  }
-  const double ratio = (est.jacobian() - p.J_true).norm() / e0;
-  // Measured ratio 2.6e-10 (E's norm); bound 1e-8. Prediction error 1.1 -> 6e-11.
-  EXPECT_LT(ratio, 1e-8);
-  EXPECT_GT(prediction0, 0.5);
-  EXPECT_LT(p.predictionError(est.jacobian()), 1e-8);
+  const ProbeOutcome out = probe(est, 150);
+  // Measured: ratio 9.4e-14 (rounding has taken over); prediction error 1.9 -> 2.1e-13.
+  // Bounds 1e-11.
+  EXPECT_LT(out.ratio, 1e-11);
+  EXPECT_GT(out.prediction0, 0.5);
+  EXPECT_LT(out.prediction, 1e-11);
 }
 
 TEST(BroydenEstimator, AuthorsRawUpdateContractsAtItsExpectedRate) {
@@ -72,17 +87,11 @@ TEST(BroydenEstimator, AuthorsRawUpdateContractsAtItsExpectedRate) {
   BroydenEstimator est;  // the authors' defaults: raw, k = 1e5, J0 = ones
   est.reset(4, 4);
   EXPECT_EQ(est.jacobian(), Matrix::Ones(4, 4));
-  Probe p;
-  const double e0 = (est.jacobian() - p.J_true).norm();
-  const double prediction0 = p.predictionError(est.jacobian());
-  for (int k = 0; k < 2000; ++k) {
-    const Vector a = p.action(2e-4);
-    est.update(p.J_true * a, a);
-  }
-  const double ratio = (est.jacobian() - p.J_true).norm() / e0;
-  // Measured log(ratio) = -8.0 (ratio 3.3e-4); bound: within 0.5 of the expected -8.
-  EXPECT_NEAR(std::log(ratio), -8.0, 0.5) << "ratio " << ratio;
-  EXPECT_LT(p.predictionError(est.jacobian()), 1e-3 * prediction0);
+  const ProbeOutcome out = probe(est, 2000);
+  // Measured: log(ratio) = -7.81 (ratio 4.0e-4); prediction error 1.9 -> 7.3e-4. Bounds:
+  // log(ratio) within 0.5 of the expected -8, prediction error below 1e-3 of the start.
+  EXPECT_NEAR(std::log(out.ratio), -8.0, 0.5) << "ratio " << out.ratio;
+  EXPECT_LT(out.prediction, 1e-3 * out.prediction0);
 }
 
 TEST(BroydenEstimator, TinyActionsAndBadSizes) {

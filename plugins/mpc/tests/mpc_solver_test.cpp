@@ -158,7 +158,7 @@ TEST(MpcSolver, BindingStrainBoundStopsTheStretch) {
   double total_x = 0.0;
   for (int i = 0; i < 3; ++i) total_x += r3.actions(4 * i);
   EXPECT_LE(1.3 + 100.0 * total_x, 1.35 + 1e-9);
-  EXPECT_NEAR(r3.first_action(0), 5e-4, 1e-9);
+  EXPECT_NEAR(r3.first_action(0), 5e-4, 1e-12);  // measured 2e-19
 }
 
 TEST(MpcSolver, HorizonPlanMatchesTheKnownGreedyPlan) {
@@ -227,8 +227,8 @@ TEST(MpcSolver, DiscountTradesTheFirstStepAgainstLaterOnes) {
   // Measured 1.9e-9 m (9.5e-6 a; the cost is flat to 1e-12 there); bound 3e-5 a.
   EXPECT_LT((planned.first_action - reference.first_action).norm(), 3e-5 * a)
       << reference.status_name;
-  // SLSQP stops on ftol_rel between iterates: measured cost 1.6e-8 above COBYLA; bound 5e-8.
-  EXPECT_NEAR(planned.cost, reference.cost, 5e-8 * reference.cost);
+  // Measured: the costs agree to 6.8e-10 relative; bound 5e-9.
+  EXPECT_NEAR(planned.cost, reference.cost, 5e-9 * reference.cost);
 }
 
 TEST(MpcSolver, InfeasibleStartReducesTheWorstViolationFastest) {
@@ -243,9 +243,10 @@ TEST(MpcSolver, InfeasibleStartReducesTheWorstViolationFastest) {
   const MpcResult r = MpcSolver().solve(p, kIdentity);
   EXPECT_TRUE(r.infeasible_start);
   EXPECT_TRUE(r.first_action.allFinite());
-  EXPECT_NEAR(r.first_action(0), -a_max, 1e-9);
+  // Measured errors below 1e-16; bounds 1e-12.
+  EXPECT_NEAR(r.first_action(0), -a_max, 1e-12);
   EXPECT_NEAR(r.worst_violation_before, 0.05, 1e-12);
-  EXPECT_NEAR(r.worst_violation_after, 0.03, 1e-7);
+  EXPECT_NEAR(r.worst_violation_after, 0.03, 1e-12);
   EXPECT_EQ(r.predicted_kappa.size(), 4);
 }
 
