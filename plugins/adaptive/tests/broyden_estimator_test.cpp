@@ -31,12 +31,18 @@ struct Probe {
   }
 };
 
-TEST(BroydenEstimator, GoodBroydenUpdateReproducesTheLastMotion) {
+// Broyden's good update (normalized, gain 1) from J_hat = ones, 4 x 4.
+BroydenEstimator goodBroyden() {
   BroydenSettings s;
   s.normalized = true;
   s.gain = 1.0;
   BroydenEstimator est(s);
   est.reset(4, 4);
+  return est;
+}
+
+TEST(BroydenEstimator, GoodBroydenUpdateReproducesTheLastMotion) {
+  BroydenEstimator est = goodBroyden();
   Probe p;
   const Vector a = p.action(2e-4);
   ASSERT_TRUE(est.update(p.J_true * a, a));
@@ -67,11 +73,7 @@ ProbeOutcome probe(BroydenEstimator& est, int updates) {
 TEST(BroydenEstimator, NormalizedUpdateConvergesToTheTrueJacobian) {
   // E <- E (I - a a^T / |a|^2): each probe removes E's component along a; for random probes
   // in R^4, E|E|^2 shrinks by 3/4 per update: after 150, by about (3/4)^75 = 4e-10 in norm.
-  BroydenSettings s;
-  s.normalized = true;
-  s.gain = 1.0;
-  BroydenEstimator est(s);
-  est.reset(4, 4);
+  BroydenEstimator est = goodBroyden();
   const ProbeOutcome out = probe(est, 150);
   // Measured: ratio 9.4e-14 (rounding has taken over); prediction error 1.9 -> 2.1e-13.
   // Bounds 1e-11.
