@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "config_anchor.hpp"
+#include "softafford/contact_nodes.hpp"
 
 namespace softafford::core {
 namespace {
@@ -68,21 +69,24 @@ ResolvedPoints resolveWithoutModel(const SensorSource* reference, const Value& r
 /// here, at the list entry, before the model is told (DeformationModel::setContacts).
 void checkContactNodes(const DeformationModel& model, const Value& contacts,
                        const NodeList& nodes) {
-  NodeList fixed = model.fixedNodes();
-  std::sort(fixed.begin(), fixed.end());
+  const auto problem = findContactNodeProblem(nodes, model.mesh().nodeCount(), model.fixedNodes());
   const auto& entries = contacts.asList();
-  for (std::size_t k = 0; k < nodes.size() && k < entries.size(); ++k) {
-    const std::string node = "contact node " + std::to_string(nodes[k]);
-    const std::string resolved =
-        entries[k].isInt() ? node : "this contact resolves to node " + std::to_string(nodes[k]);
-    if (std::binary_search(fixed.begin(), fixed.end(), nodes[k]))
-      throw entries[k].error(resolved + ", a fixed node of the model", "pipeline");
-    for (std::size_t j = 0; j < k; ++j)
-      if (nodes[j] == nodes[k])
-        throw entries[k].error(
-            resolved + ", as contacts[" + std::to_string(j) + "] does: it is listed twice",
-            "pipeline");
+  if (!problem || problem->index >= entries.size()) return;
+  const Value& entry = entries[problem->index];
+  const std::string resolved =
+      entry.isInt() ? "contact node " + std::to_string(problem->node)
+                    : "this contact resolves to node " + std::to_string(problem->node);
+  switch (problem->kind) {
+    case ContactNodeProblem::Kind::Fixed:
+      throw entry.error(resolved + ", a fixed node of the model", "pipeline");
+    case ContactNodeProblem::Kind::Repeated:
+      throw entry.error(resolved + ", as contacts[" + std::to_string(problem->first) +
+                            "] does: it is listed twice",
+                        "pipeline");
+    case ContactNodeProblem::Kind::OutOfRange:
+      break;
   }
+  throw entry.error(problem->message(), "pipeline");
 }
 
 ControlLimits readLimits(const Value& controller) {

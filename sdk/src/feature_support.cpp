@@ -109,4 +109,30 @@ void checkMarkerVector(const Vector& s, int dimension, int marker_count,
   }
 }
 
+void addFeatureTargetParameters(ParameterSchema& schema, const FeatureTargetKeys& keys) {
+  ParameterSpec& target = schema.real("target").unit(keys.unit).optional().doc(
+      "absolute target " + keys.quantity + "; when absent, target_factor times the initial " +
+      keys.quantity);
+  if (keys.positive) target.greaterThan(0.0);
+  schema.real("target_factor")
+      .defaultValue(1.0)
+      .greaterThan(0.0)
+      .doc("target " + keys.quantity + " as a multiple of the initial " + keys.quantity +
+           (keys.factor_examples.empty() ? "" : " (" + keys.factor_examples + ")"));
+}
+
+void checkFeatureTarget(const Value& params, const FeatureTargetKeys& keys,
+                        const std::string& plugin) {
+  if (params.has("target") && params.getReal("target_factor") != 1.0)
+    throw params.errorAt(
+        "target_factor",
+        "give either `target` (absolute " + keys.quantity + ") or `target_factor`, not both",
+        plugin);
+}
+
+double featureTarget(const Value& params, double initial) {
+  return params.has("target") ? params.getReal("target")
+                              : params.getReal("target_factor") * initial;
+}
+
 }  // namespace softafford

@@ -48,12 +48,19 @@ void checkMeshSize(const Value& section, const char* anchor, double nodes, doubl
                   key + " to allow it");
 }
 
+enum class Generator { Rectangle, RectangleSurface, Box };
+constexpr auto kGenerators = choiceTable<Generator>({
+    {"rectangle", Generator::Rectangle},
+    {"rectangle_surface", Generator::RectangleSurface},
+    {"box", Generator::Box},
+});
+
 }  // namespace
 
 std::shared_ptr<const ParameterSchema> meshSchema() {
   static const std::shared_ptr<const ParameterSchema> schema = [] {
     auto s = std::make_shared<ParameterSchema>();
-    s->choice("generate", {"rectangle", "rectangle_surface", "box"})
+    s->choice("generate", kGenerators)
         .optional()
         .doc(
             "structured mesh: planar rectangle (2D), rectangle as a surface in 3D (z = 0), or "
@@ -99,7 +106,8 @@ Mesh generate(const Value& section) {
   for (const char* key : {"scale", "translate", "reorient"})
     if (section.has(key))
       throw section.errorAt(key, std::string("'") + key + "' applies to file:, not generate:");
-  const std::string& kind = section.getString("generate");
+  const Generator generator = kGenerators.read(section, "generate");
+  const std::string& kind = section.getString("generate");  // for messages
   if (!section.has("size"))
     throw section.errorAt("size",
                           "missing required key 'size' (edge lengths, m) for generate: " + kind);
@@ -108,7 +116,8 @@ Mesh generate(const Value& section) {
                           "missing required key 'spacing' (node spacing, m) for generate: " + kind);
   const Vector size = section.getVector("size");
   const double h = section.getReal("spacing");
-  const int expected = kind == "box" ? 3 : 2;
+  const bool box = generator == Generator::Box;
+  const int expected = box ? 3 : 2;
   if (size.size() != expected)
     throw section.errorAt("size", "generate: " + kind + " needs " + std::to_string(expected) +
                                       " edge lengths, got " + std::to_string(size.size()));
@@ -122,17 +131,21 @@ Mesh generate(const Value& section) {
   }
   std::string what = "spacing " + Value::formatReal(h) + " on size [";
   for (Index k = 0; k < size.size(); ++k) what += (k ? ", " : "") + Value::formatReal(size[k]);
-  checkMeshSize(section, "spacing", nodes, cells * (kind == "box" ? 6.0 : 2.0),
-                kind == "rectangle" ? 2 : 3, kind == "box" ? 4 : 3, what + "]");
+  checkMeshSize(section, "spacing", nodes, cells * (box ? 6.0 : 2.0),
+                generator == Generator::Rectangle ? 2 : 3, box ? 4 : 3, what + "]");
   try {
-    if (kind == "rectangle") return makeRectangle(size[0], size[1], h);
-    if (kind == "rectangle_surface") return makeRectangleSurface(size[0], size[1], h);
-    if (kind == "box") return makeBox(size[0], size[1], size[2], h);
+    switch (generator) {
+      case Generator::Rectangle:
+        return makeRectangle(size[0], size[1], h);
+      case Generator::RectangleSurface:
+        return makeRectangleSurface(size[0], size[1], h);
+      case Generator::Box:
+        break;
+    }
+    return makeBox(size[0], size[1], size[2], h);
   } catch (const MeshError& e) {
     throw section.errorAt("spacing", e.what());
   }
-  throw section.errorAt("generate", "unknown generator '" + kind +
-                                        "' (expected rectangle, rectangle_surface or box)");
 }
 
 Mesh load(const Value& section) {

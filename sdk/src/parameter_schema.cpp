@@ -292,7 +292,9 @@ void ParameterSchema::validate(Value& section, const std::string& plugin,
       continue;  // optional: absent stays absent
     }
     section.set(spec.name(), std::move(inserted));
-    checkValue(spec, *section.find(spec.name()), default_ctx);
+    Value& filled = *section.find(spec.name());
+    checkValue(spec, filled, default_ctx);
+    filled.markDefault();  // after the check, which may replace it (an integer made real)
   }
 }
 

@@ -3,22 +3,12 @@
 namespace softafford {
 
 const char* strainMeasureName(StrainMeasure m) {
-  switch (m) {
-    case StrainMeasure::AreaRatio:
-      return "area_ratio";
-    case StrainMeasure::MaxStretch:
-      return "max_stretch";
-    case StrainMeasure::Green:
-      return "green";
-  }
-  return "unknown";
+  const std::string_view name = kStrainMeasures.name(m);
+  return name.empty() ? "unknown" : name.data();  // the table's names are string literals
 }
 
 std::optional<StrainMeasure> strainMeasureFromName(const std::string& name) {
-  for (StrainMeasure m :
-       {StrainMeasure::AreaRatio, StrainMeasure::MaxStretch, StrainMeasure::Green})
-    if (name == strainMeasureName(m)) return m;
-  return std::nullopt;
+  return kStrainMeasures.find(name);
 }
 
 }  // namespace softafford

@@ -198,6 +198,17 @@ void Value::assignPaths(const std::string& root_path) {
   }
 }
 
+void Value::markDefault(bool is_default) {
+  is_default_ = is_default;
+  for (Value& item : list_) item.markDefault(is_default);
+  for (auto& [key, child] : map_) child.markDefault(is_default);
+}
+
+bool Value::written(const std::string& key) const {
+  const Value* v = find(key);
+  return v != nullptr && !v->isNull() && !v->isDefault();
+}
+
 bool Value::asBool() const {
   if (type_ != Type::Bool) throw error("expected true or false, got " + given(*this));
   return bool_;

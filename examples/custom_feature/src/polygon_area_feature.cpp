@@ -11,16 +11,16 @@ using softafford::Matrix;
 using softafford::Vector;
 using softafford::Vector3;
 
+namespace {
+// `target` (m^2, signed in 2D: any number) or `target_factor` times the initial area.
+const softafford::FeatureTargetKeys kTargetKeys{"area", "m^2"};
+}  // namespace
+
 std::shared_ptr<const softafford::ParameterSchema> polygonAreaSchema() {
   auto schema = std::make_shared<softafford::ParameterSchema>();
   schema->intList("markers").required().doc(
       "polygon corners in order, as positions in the pipeline's `markers:` list (>= 3)");
-  schema->real("target").unit("m^2").optional().doc(
-      "absolute target area; when absent, target_factor times the initial area");
-  schema->real("target_factor")
-      .defaultValue(1.0)
-      .greaterThan(0.0)
-      .doc("target area as a multiple of the initial area");
+  softafford::addFeatureTargetParameters(*schema, kTargetKeys);
   schema->realVector("weights", 1, 1)
       .defaultValue(std::vector<double>{1.0})
       .min(0.0)
@@ -30,7 +30,9 @@ std::shared_ptr<const softafford::ParameterSchema> polygonAreaSchema() {
 
 PolygonAreaFeature::PolygonAreaFeature(const softafford::Value& params,
                                        const softafford::PluginContext& context)
-    : params_(params), name_(context.plugin_name.empty() ? "polygon_area" : context.plugin_name) {}
+    : params_(params), name_(context.plugin_name.empty() ? "polygon_area" : context.plugin_name) {
+  softafford::checkFeatureTarget(params_, kTargetKeys, name_);
+}
 
 void PolygonAreaFeature::configure(int dimension, int marker_count) {
   softafford::checkFeatureDimension(params_, dimension, name_);
@@ -97,8 +99,7 @@ Matrix PolygonAreaFeature::jacobian(const Vector& s) const {
 }
 
 Vector PolygonAreaFeature::target(const Vector& s0) const {
-  if (params_.has("target")) return Vector::Constant(1, params_.getReal("target"));
-  return params_.getReal("target_factor") * value(s0);
+  return Vector::Constant(1, softafford::featureTarget(params_, value(s0)[0]));
 }
 
 }  // namespace example

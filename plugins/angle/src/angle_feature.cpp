@@ -31,6 +31,12 @@ double crossNorm(const Vector& a, const Vector& b) {
   return Vector3(a[0], a[1], a[2]).cross(Vector3(b[0], b[1], b[2])).norm();
 }
 
+constexpr auto kForms = choiceTable<AngleFeature::Form>({
+    {"dot", AngleFeature::Form::Dot},
+    {"cosine", AngleFeature::Form::Cosine},
+    {"radians", AngleFeature::Form::Radians},
+});
+
 }  // namespace
 
 std::shared_ptr<const ParameterSchema> angleSchema() {
@@ -38,8 +44,7 @@ std::shared_ptr<const ParameterSchema> angleSchema() {
   schema->intList("markers")
       .defaultValue(std::vector<int>{0, 1, 2})
       .doc("[vertex s1, s2, s3], as positions in the pipeline's `markers:` list");
-  schema->choice("form", {"dot", "cosine", "radians"})
-      .defaultValue("dot")
+  schema->choice("form", kForms, AngleFeature::Form::Dot)
       .doc("dot: (s2-s1).(s3-s1) in m^2 (eq. 31); cosine: of the angle; radians: the angle");
   schema->real("target").optional().doc(
       "absolute target of component 0, in the form's unit (m^2, 1 or rad); when absent, the "
@@ -67,16 +72,7 @@ AngleFeature::AngleFeature(const Value& params, const PluginContext& context)
     : params_(params),
       name_(context.plugin_name.empty() ? "angle" : context.plugin_name),
       keep_lengths_(params.getBool("keep_lengths")) {
-  const std::string& form = params.getString("form");
-  if (form == "dot") {
-    form_ = Form::Dot;
-  } else if (form == "cosine") {
-    form_ = Form::Cosine;
-  } else if (form == "radians") {
-    form_ = Form::Radians;
-  } else {
-    throw params.errorAt("form", "unknown form '" + form + "' (dot, cosine, radians)", name_);
-  }
+  form_ = kForms.read(params, "form", name_);
   if (params.has("target")) {
     const double target = params.getReal("target");
     if (form_ == Form::Cosine && !(target >= -1.0 && target <= 1.0)) {

@@ -11,6 +11,9 @@ namespace {
 
 constexpr double kCoincident = 1e-12;  // m: below this two markers count as one point
 
+const FeatureTargetKeys kTargetKeys{"distance", "m", /*positive=*/true,
+                                    "1.05 stretch, 1.15 pre-tension"};
+
 /// An orthonormal basis (d x (d - 1)) of the space normal to unit vector `u`.
 Matrix normalBasis(const Vector& u) {
   if (u.size() == 2) {
@@ -42,14 +45,7 @@ std::shared_ptr<const ParameterSchema> distanceSchema() {
       .doc(
           "diagonal of Q: one value for the distance (deviations get line_weight), or one "
           "per component");
-  schema->real("target").unit("m").optional().greaterThan(0.0).doc(
-      "absolute target distance; when absent, target_factor times the initial distance");
-  schema->real("target_factor")
-      .defaultValue(1.0)
-      .greaterThan(0.0)
-      .doc(
-          "target distance as a multiple of the initial distance (1.05 stretch, 1.15 "
-          "pre-tension)");
+  addFeatureTargetParameters(*schema, kTargetKeys);
   schema->boolean("line_deviation")
       .defaultValue(false)
       .doc(
@@ -66,11 +62,7 @@ DistanceFeature::DistanceFeature(const Value& params, const PluginContext& conte
     : params_(params),
       name_(context.plugin_name.empty() ? "distance" : context.plugin_name),
       line_deviation_(params.getBool("line_deviation")) {
-  if (params.has("target") && params.getReal("target_factor") != 1.0) {
-    throw params.errorAt("target_factor",
-                         "give either `target` (absolute distance) or `target_factor`, not both",
-                         name_);
-  }
+  checkFeatureTarget(params, kTargetKeys, name_);
 }
 
 void DistanceFeature::configure(int dimension, int marker_count) {
@@ -166,8 +158,7 @@ Vector DistanceFeature::target(const Vector& s0) const {
                        std::to_string(initial) + " m); no distance target or line can be built");
   }
   Vector kappa_target = Vector::Zero(size());
-  kappa_target[0] = params_.has("target") ? params_.getReal("target")
-                                          : params_.getReal("target_factor") * initial;
+  kappa_target[0] = featureTarget(params_, initial);
   if (line_deviation_) {
     line_origin_ = markerPosition(s0, dimension_, first_);
     line_normals_ = normalBasis(a0 / initial);

@@ -62,10 +62,8 @@ ElasticSystem::ElasticSystem(const Mesh& mesh, const ElasticParameters& paramete
   if (elements_.rows() == 0) throw MeshError(what + ": no elements");
   if (elements_.cols() != dimension_ + 1)
     throw MeshError(what + ": elements need " + std::to_string(dimension_ + 1) + " nodes");
-  if (!(parameters.youngs_modulus > 0.0) || !(parameters.poisson_ratio > -1.0) ||
-      !(parameters.poisson_ratio < 0.5) || !(parameters.density >= 0.0) ||
-      !(parameters.thickness > 0.0))
-    throw std::invalid_argument("fem: need E > 0, -1 < nu < 0.5, density >= 0, thickness > 0");
+  if (!parameters.withinBounds())
+    throw std::invalid_argument(std::string("fem: need ") + kMaterialBounds);
 
   const Vector& X = mesh.rest;
   // Tolerance for degeneracy, relative to the mesh size.

@@ -12,6 +12,7 @@
 
 #include "fem_material.hpp"
 #include "fem_planar.hpp"
+#include "softafford/material_parameters.hpp"
 #include "softafford/mesh.hpp"
 #include "softafford/strain.hpp"
 #include "softafford/types.hpp"
@@ -20,12 +21,10 @@ namespace softafford::fem {
 
 using Triplet = Eigen::Triplet<double>;
 
-struct ElasticParameters {
+/// E, nu, density, thickness (planar triangles only) from the SDK's IsotropicMaterial, and
+/// the law.
+struct ElasticParameters : IsotropicMaterial {
   MaterialLaw law = MaterialLaw::NeoHookean;
-  double youngs_modulus = 1e4;  ///< Pa
-  double poisson_ratio = 0.4;
-  double density = 1000.0;  ///< kg/m^3
-  double thickness = 1.0;   ///< m, planar triangles only
   PlaneMode plane = PlaneMode::Strain;
 };
 

@@ -135,31 +135,21 @@ bool linear(const Lame& lame, const Matrix3& F, bool want_tangent, StressRespons
 }  // namespace
 
 const char* materialLawName(MaterialLaw law) {
-  switch (law) {
-    case MaterialLaw::NeoHookean:
-      return "neo_hookean";
-    case MaterialLaw::NeoHookeanIsochoric:
-      return "neo_hookean_isochoric";
-    case MaterialLaw::Corotational:
-      return "corotational";
-    case MaterialLaw::Linear:
-      return "linear";
-  }
-  return "unknown";
+  const std::string_view name = kMaterialLaws.name(law);
+  return name.empty() ? "unknown" : name.data();  // the table's names are string literals
 }
 
 std::optional<MaterialLaw> materialLawFromName(const std::string& name) {
-  for (MaterialLaw law : {MaterialLaw::NeoHookean, MaterialLaw::NeoHookeanIsochoric,
-                          MaterialLaw::Corotational, MaterialLaw::Linear})
-    if (name == materialLawName(law)) return law;
-  return std::nullopt;
+  return kMaterialLaws.find(name);
 }
 
 Lame Lame::fromYoungPoisson(double youngs_modulus, double poisson_ratio) {
+  IsotropicMaterial material;
+  material.youngs_modulus = youngs_modulus;
+  material.poisson_ratio = poisson_ratio;
   Lame lame;
-  lame.mu = youngs_modulus / (2.0 * (1.0 + poisson_ratio));
-  lame.lambda =
-      youngs_modulus * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio));
+  lame.mu = material.mu();
+  lame.lambda = material.lambda();
   return lame;
 }
 

@@ -10,6 +10,9 @@
 #include <optional>
 #include <string>
 
+#include "softafford/choice_table.hpp"
+#include "softafford/material_parameters.hpp"
+
 namespace softafford::fem {
 
 using Matrix3 = Eigen::Matrix3d;
@@ -28,7 +31,14 @@ enum class MaterialLaw {
   Linear,
 };
 
-/// "neo_hookean", "neo_hookean_isochoric", "corotational", "linear".
+/// The `material` names of the laws (the schema's choice and its reading).
+inline constexpr auto kMaterialLaws = choiceTable<MaterialLaw>({
+    {"neo_hookean", MaterialLaw::NeoHookean},
+    {"neo_hookean_isochoric", MaterialLaw::NeoHookeanIsochoric},
+    {"corotational", MaterialLaw::Corotational},
+    {"linear", MaterialLaw::Linear},
+});
+/// "neo_hookean", "neo_hookean_isochoric", "corotational", "linear" (from kMaterialLaws).
 const char* materialLawName(MaterialLaw law);
 std::optional<MaterialLaw> materialLawFromName(const std::string& name);
 

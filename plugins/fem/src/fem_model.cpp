@@ -9,6 +9,7 @@
 #include <string>
 
 #include "softafford/config_error.hpp"
+#include "softafford/contact_nodes.hpp"
 #include "softafford/serial_linear_algebra.hpp"
 
 namespace softafford::fem {
@@ -73,16 +74,8 @@ void FemModel::buildDofMaps() {
 }
 
 void FemModel::setContacts(const NodeList& nodes) {
-  std::vector<char> seen(mesh_.nodeCount(), 0);
-  for (int node : nodes) {
-    if (node < 0 || node >= mesh_.nodeCount())
-      throw contactError("contact node " + std::to_string(node) + " is out of range (mesh has " +
-                         std::to_string(mesh_.nodeCount()) + " nodes)");
-    if (std::binary_search(settings_.fixed.begin(), settings_.fixed.end(), node))
-      throw contactError("contact node " + std::to_string(node) + " is a fixed node");
-    if (seen[node]) throw contactError("contact node " + std::to_string(node) + " is repeated");
-    seen[node] = 1;
-  }
+  if (const auto problem = findContactNodeProblem(nodes, mesh_.nodeCount(), settings_.fixed))
+    throw contactError(problem->message());
   contacts_ = nodes;
   buildDofMaps();
 }

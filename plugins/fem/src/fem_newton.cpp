@@ -3,11 +3,13 @@
 // (the action split into sub-increments) when a solve fails.
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "fem_model.hpp"
 #include "softafford/config_error.hpp"
 #include "softafford/interrupt.hpp"
+#include "softafford/line_search.hpp"
 
 namespace softafford::fem {
 
@@ -99,24 +101,25 @@ SolveReport FemModel::newton(Vector& q, const Vector* inertia_target, double for
     const Vector direction = -cholesky_.solve(r);
     const double slope = r.dot(direction);
     const double noise = 1e-12 * assembly.potential_magnitude + elastic_.energyRoundoff();
-    double alpha = 1.0;
-    bool accepted = false;
     Vector trial;
-    for (int backtrack = 0; backtrack < 40 && !accepted; ++backtrack, alpha *= 0.5) {
-      trial = q;
-      addTo(trial, free_dofs_, direction, alpha);
-      bool admissible = false;
-      const double value = potential(trial, inertia_target, admissible);
-      if (!admissible) continue;
-      if (!settings.line_search || value <= assembly.potential + 1e-4 * alpha * slope) {
-        accepted = true;
-      } else if (value <= assembly.potential + noise) {
-        // The energy change is below its round-off: judge the step by the residual instead.
-        assemble(trial, inertia_target, false, probe);
-        accepted = restrictTo(probe.gradient, free_dofs_).norm() < norm;
-      }
-    }
-    if (!accepted)
+    const LineSearchResult search = backtrackingLineSearch(
+        assembly.potential, slope,
+        [&](double alpha) -> std::optional<double> {
+          trial = q;
+          addTo(trial, free_dofs_, direction, alpha);
+          bool admissible = false;
+          const double value = potential(trial, inertia_target, admissible);
+          if (!admissible) return std::nullopt;
+          return value;
+        },
+        [&](double, double value) {
+          if (!settings.line_search) return true;  // any admissible step
+          if (!(value <= assembly.potential + noise)) return false;
+          // The energy change is below its round-off: judge the step by the residual instead.
+          assemble(trial, inertia_target, false, probe);
+          return restrictTo(probe.gradient, free_dofs_).norm() < norm;
+        });
+    if (!search.accepted)
       return failure("fem: the line search found no decrease of the potential", iteration,
                      norm / scale);
     q = trial;

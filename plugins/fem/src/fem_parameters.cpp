@@ -2,7 +2,9 @@
 
 #include <string>
 
+#include "softafford/material_parameters.hpp"
 #include "softafford/mesh_io.hpp"
+#include "softafford/model_step_parameters.hpp"
 #include "softafford/node_selection.hpp"
 
 namespace softafford::fem {
@@ -10,6 +12,9 @@ namespace softafford::fem {
 namespace {
 
 constexpr const char* kPlugin = "fem";
+
+constexpr auto kStepModes = choiceTable<StepMode>(
+    {{"dynamic", StepMode::Dynamic}, {"quasi_static", StepMode::QuasiStatic}});
 
 std::shared_ptr<const ParameterSchema> loadSchema() {
   auto s = std::make_shared<ParameterSchema>();
@@ -39,40 +44,20 @@ std::shared_ptr<const ParameterSchema> femSchema() {
         .required()
         .doc("simulation mesh: planar triangles (2D) or tetrahedra (3D)");
     s->nodeSet("fixed").optional().doc("nodes held at their rest positions (Dirichlet)");
-    s->choice("material", {"neo_hookean", "neo_hookean_isochoric", "corotational", "linear"})
-        .defaultValue("neo_hookean")
+    s->choice("material", kMaterialLaws, MaterialLaw::NeoHookean)
         .doc(
             "neo_hookean: mu/2 (I1-3) - mu ln J + lambda/2 ln^2 J; neo_hookean_isochoric: "
             "mu/2 (J^-2/3 I1 - 3) + kappa/4 (J^2 - 1 - 2 ln J) (deal.II); corotational: "
             "mu |F-R|^2 + lambda/2 tr(R^T F - I)^2; linear: small-strain Hooke");
-    s->real("youngs_modulus").unit("Pa").defaultValue(1e4).greaterThan(0).doc("Young's modulus E");
-    s->real("poisson_ratio")
-        .unit("")
-        .defaultValue(0.4)
-        .greaterThan(-1)
-        .lessThan(0.5)
-        .doc("Poisson's ratio nu");
-    s->real("density").unit("kg/m^3").defaultValue(1000.0).min(0).doc(
-        "mass density (lumped mass density * volume / (d+1) per element node)");
-    s->real("thickness")
-        .unit("m")
-        .defaultValue(1.0)
-        .greaterThan(0)
-        .doc("planar triangles: out-of-plane thickness (element volume = area * thickness)");
-    s->choice("plane", {"strain", "stress"})
-        .defaultValue("strain")
+    addMaterialParameters(*s);
+    s->choice("plane", kPlaneModes, PlaneMode::Strain)
         .doc(
             "planar triangles: plane strain (F33 = 1; the pd plugin's 2D Lame parameters) or "
             "plane stress (P33 = 0, out-of-plane stretch solved per element)");
-    s->real("dt").unit("s").greaterThan(0).optional().doc(
-        "time step of step(); default: the pipeline's control period");
-    s->choice("mode", {"dynamic", "quasi_static"})
-        .defaultValue("dynamic")
+    addTimeStepParameter(*s);
+    s->choice("mode", kStepModes, StepMode::Dynamic)
         .doc("step(): one implicit Euler step, or quasi-static equilibrium (no inertia)");
-    s->realVector("gravity", 2, 3)
-        .unit("m/s^2")
-        .optional()
-        .doc("gravitational acceleration (size d); default none");
+    addGravityParameter(*s);
     s->real("newton_tolerance")
         .unit("")
         .defaultValue(1e-10)
@@ -101,24 +86,12 @@ FemConfiguration femConfigurationFromParameters(const Value& params, const Plugi
   const int d = config.mesh.dimension;
   FemSettings& s = config.settings;
   if (params.has("fixed")) s.fixed = resolveNodeSet(config.mesh, params.at("fixed"));
-  s.elastic.law = *materialLawFromName(params.getString("material"));
-  s.elastic.youngs_modulus = params.getReal("youngs_modulus");
-  s.elastic.poisson_ratio = params.getReal("poisson_ratio");
-  s.elastic.density = params.getReal("density");
-  s.elastic.thickness = params.getReal("thickness");
-  s.elastic.plane = params.getString("plane") == "strain" ? PlaneMode::Strain : PlaneMode::Stress;
-  s.dt = params.has("dt") ? params.getReal("dt") : context.dt;
-  if (!(s.dt > 0.0)) throw params.errorAt("dt", "the time step must be > 0", kPlugin);
-  s.mode = params.getString("mode") == "dynamic" ? StepMode::Dynamic : StepMode::QuasiStatic;
-  if (params.has("gravity")) {
-    s.gravity = params.getVector("gravity");
-    if (s.gravity.size() != d)
-      throw params.errorAt("gravity",
-                           "needs " + std::to_string(d) + " components for this " +
-                               std::to_string(d) + "D mesh, got " +
-                               std::to_string(s.gravity.size()),
-                           kPlugin);
-  }
+  s.elastic.law = kMaterialLaws.read(params, "material", kPlugin);
+  static_cast<IsotropicMaterial&>(s.elastic) = readMaterialParameters(params);
+  s.elastic.plane = kPlaneModes.read(params, "plane", kPlugin);
+  s.dt = readTimeStep(params, context, kPlugin);
+  s.mode = kStepModes.read(params, "mode", kPlugin);
+  s.gravity = readGravity(params, d, kPlugin);
   s.newton.tolerance = params.getReal("newton_tolerance");
   s.newton.max_iterations = static_cast<int>(params.getInt("newton_max_iterations"));
   s.newton.line_search = params.getBool("line_search");

@@ -39,7 +39,7 @@ bool failed(StressResponse2& out) {
 }  // namespace
 
 const char* planeModeName(PlaneMode mode) {
-  return mode == PlaneMode::Strain ? "strain" : "stress";
+  return kPlaneModes.name(mode).data();  // a string literal of the table
 }
 
 bool evaluateMaterial2(MaterialLaw law, const Lame& lame, PlaneMode mode, const Matrix2& F,

@@ -17,7 +17,10 @@ using Matrix2 = Eigen::Matrix2d;
 using Matrix4 = Eigen::Matrix4d;
 
 enum class PlaneMode { Strain, Stress };
-const char* planeModeName(PlaneMode mode);  ///< "strain", "stress"
+/// The `plane` names (the schema's choice and its reading).
+inline constexpr auto kPlaneModes =
+    choiceTable<PlaneMode>({{"strain", PlaneMode::Strain}, {"stress", PlaneMode::Stress}});
+const char* planeModeName(PlaneMode mode);  ///< "strain", "stress" (from kPlaneModes)
 
 struct StressResponse2 {
   double energy = 0.0;                ///< Psi, Pa

@@ -6,6 +6,12 @@
 #include "softafford/config_error.hpp"
 
 namespace softafford::jacobian_transpose {
+namespace {
+
+constexpr auto kJacobianModes =
+    choiceTable<JacobianMode>({{"static", JacobianMode::Static}, {"step", JacobianMode::Step}});
+
+}  // namespace
 
 std::shared_ptr<const ParameterSchema> jacobianTransposeSchema() {
   auto schema = std::make_shared<ParameterSchema>();
@@ -17,8 +23,7 @@ std::shared_ptr<const ParameterSchema> jacobianTransposeSchema() {
       .defaultValue(0.02)
       .greaterThan(0.0)
       .doc("per-contact speed bound; each step's action is clipped to max_speed * dt");
-  schema->choice("jacobian", {"static", "step"})
-      .defaultValue("static")
+  schema->choice("jacobian", kJacobianModes, JacobianMode::Static)
       .doc(
           "static: quasi-static equilibrium sensitivity; step: sensitivity of one implicit "
           "step (paper eq. 15, inertia included)");
@@ -31,7 +36,7 @@ JacobianTransposeOptions optionsFrom(const Value& params) {
   JacobianTransposeOptions options;
   options.gain = params.getReal("gain");
   options.max_speed = params.getReal("max_speed");
-  options.mode = params.getString("jacobian") == "step" ? JacobianMode::Step : JacobianMode::Static;
+  options.mode = kJacobianModes.read(params, "jacobian", "jacobian_transpose");
   return options;
 }
 

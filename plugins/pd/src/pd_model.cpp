@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 #include <string>
 
 #include "krylov.hpp"
 #include "message_format.hpp"
 #include "softafford/config_error.hpp"
+#include "softafford/contact_nodes.hpp"
 #include "softafford/interrupt.hpp"
+#include "softafford/line_search.hpp"
 #include "softafford/mesh_io.hpp"
 #include "softafford/node_selection.hpp"
 #include "step_matrix_diagnosis.hpp"
@@ -70,19 +71,8 @@ void PdModel::initialise() {
 }
 
 void PdModel::setContacts(const NodeList& nodes) {
-  std::set<int> seen;
-  for (int c : nodes) {
-    std::string problem;
-    if (c < 0 || c >= mesh_.nodeCount()) {
-      problem = "contact node " + std::to_string(c) + " is out of range (mesh has " +
-                std::to_string(mesh_.nodeCount()) + " nodes)";
-    } else if (std::binary_search(fixed_.begin(), fixed_.end(), c)) {
-      problem = "contact node " + std::to_string(c) + " is a fixed node";
-    } else if (!seen.insert(c).second) {
-      problem = "contact node " + std::to_string(c) + " is listed twice";
-    }
-    if (!problem.empty()) throw ConfigError(Diagnostic{{}, "contacts", name_, problem});
-  }
+  if (const auto problem = findContactNodeProblem(nodes, mesh_.nodeCount(), fixed_))
+    throw ConfigError(Diagnostic{{}, "contacts", name_, problem->message()});
   system_->setBoundary(fixed_, nodes);
   contacts_ = nodes;
   clearWarmStart();
@@ -251,22 +241,23 @@ SolveReport PdModel::newton(SystemMode mode, const Eigen::MatrixXd* Y, Eigen::Ma
     }
     const Vector step = delta.col(0);
     const double step_max = step.cwiseAbs().maxCoeff();
-    double alpha = 1.0, g_trial = g;
     Eigen::MatrixXd X_trial, P_trial;
-    bool accepted = false;
-    for (int ls = 0; ls < 40 && !accepted; ++ls) {
-      X_trial = X;
-      system_->addToFree(step, alpha, X_trial);
-      g_trial = system_->objective(mode, X_trial, Y, &P_trial);
-      accepted = g_trial <= g + 1e-4 * alpha * slope;
-      if (!accepted && alpha == 1.0) {
-        // Near the solution the objective's change drops below round-off; the full step is
-        // then accepted if it reduces the gradient.
-        const double g_after = system_->gradient(mode, X_trial, Y, P_trial).norm();
-        accepted = g_after < gnorm && std::abs(g_trial - g) <= 1e-10 * std::abs(g);
-      }
-      if (!accepted) alpha *= 0.5;
-    }
+    const LineSearchResult search = backtrackingLineSearch(
+        g, slope,
+        [&](double alpha) -> std::optional<double> {
+          X_trial = X;
+          system_->addToFree(step, alpha, X_trial);
+          return system_->objective(mode, X_trial, Y, &P_trial);
+        },
+        [&](double alpha, double g_trial) {
+          // Near the solution the objective's change drops below round-off; the full step is
+          // then accepted if it reduces the gradient.
+          if (alpha != 1.0) return false;
+          const double g_after = system_->gradient(mode, X_trial, Y, P_trial).norm();
+          return g_after < gnorm && std::abs(g_trial - g) <= 1e-10 * std::abs(g);
+        });
+    const bool accepted = search.accepted;
+    const double g_trial = search.value;
     if (!accepted && step_max <= it.tolerance) {
       report.converged = true;  // nothing left to gain: the step is below the tolerance
       report.iterations = k;

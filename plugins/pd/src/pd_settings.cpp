@@ -3,11 +3,22 @@
 #include <string>
 #include <vector>
 
+#include "softafford/choice_table.hpp"
+#include "softafford/material_parameters.hpp"
 #include "softafford/mesh_io.hpp"
+#include "softafford/model_step_parameters.hpp"
 
 namespace softafford::pd {
 
 namespace {
+
+constexpr auto kForwardSolvers = choiceTable<ForwardSolver>(
+    {{"local_global", ForwardSolver::LocalGlobal}, {"newton", ForwardSolver::Newton}});
+constexpr auto kSensitivitySolvers = choiceTable<SensitivitySolver>(
+    {{"krylov", SensitivitySolver::Krylov}, {"fixed_point", SensitivitySolver::FixedPoint}});
+constexpr auto kPreconditioners =
+    choiceTable<SensitivityPreconditioner>({{"pd_matrix", SensitivityPreconditioner::PdMatrix},
+                                            {"hessian", SensitivityPreconditioner::Hessian}});
 
 std::shared_ptr<const ParameterSchema> strainSchema() {
   auto s = std::make_shared<ParameterSchema>();
@@ -57,16 +68,15 @@ std::shared_ptr<const ParameterSchema> bendingSchema() {
   return s;
 }
 
-std::shared_ptr<const ParameterSchema> iterationSchema(const char* default_solver, int iterations,
+/// The `step` and `static` sections; their defaults are stated here only (pdSchema()).
+std::shared_ptr<const ParameterSchema> iterationSchema(ForwardSolver default_solver, int iterations,
                                                        double tolerance, const char* what) {
   auto s = std::make_shared<ParameterSchema>();
-  s->choice("solver", {"local_global", "newton"})
-      .defaultValue(default_solver)
+  s->choice("solver", kForwardSolvers, default_solver)
       .doc(std::string("forward solver of ") + what +
            ": PD local/global iterations, or Newton's method (each Newton system solved by CG; "
            "falls back to the local/global step where the Hessian is indefinite)");
-  s->choice("preconditioner", {"pd_matrix", "hessian"})
-      .defaultValue("hessian")
+  s->choice("preconditioner", kPreconditioners, SensitivityPreconditioner::Hessian)
       .doc(
           "newton only: what preconditions CG on each Newton system: the constant PD matrix, or "
           "a factor of the exact Hessian, kept across iterations and calls while it "
@@ -89,13 +99,11 @@ std::shared_ptr<const ParameterSchema> iterationSchema(const char* default_solve
 
 std::shared_ptr<const ParameterSchema> jacobianSchema() {
   auto s = std::make_shared<ParameterSchema>();
-  s->choice("solver", {"krylov", "fixed_point"})
-      .defaultValue("krylov")
+  s->choice("solver", kSensitivitySolvers, SensitivitySolver::Krylov)
       .doc(
           "sensitivity solver: preconditioned CG (MINRES where the Hessian is indefinite) or the "
           "paper's fixed-point scheme (eq. 17); both use the prefactorised PD matrix");
-  s->choice("preconditioner", {"pd_matrix", "hessian"})
-      .defaultValue("pd_matrix")
+  s->choice("preconditioner", kPreconditioners, SensitivityPreconditioner::PdMatrix)
       .doc(
           "krylov only: the constant PD matrix (factored once per contact set), or the exact "
           "Hessian (factored when needed and reused along a trajectory; falls back to pd_matrix "
@@ -110,29 +118,27 @@ std::shared_ptr<const ParameterSchema> jacobianSchema() {
   return s;
 }
 
-Value sectionOrDefaults(const Value& params, const std::string& key,
-                        const std::shared_ptr<const ParameterSchema>& schema) {
+/// params[key], or (for a section not validated against pdSchema()) the defaults of the
+/// sub-schema pdSchema() declares for it.
+Value sectionOrDefaults(const Value& params, const std::string& key) {
   if (const Value* v = params.find(key); v && v->isMap()) return *v;
   Value empty = Value::map();
   std::vector<Diagnostic> diagnostics;
-  schema->validate(empty, "pd", diagnostics);
+  pdSchema()->find(key)->subSchema()->validate(empty, "pd", diagnostics);
   if (!diagnostics.empty()) throw ConfigError(diagnostics);
   return empty;
 }
 
 IterationSettings readIterations(const Value& section) {
   IterationSettings s;
-  s.solver =
-      section.getString("solver") == "newton" ? ForwardSolver::Newton : ForwardSolver::LocalGlobal;
+  s.solver = kForwardSolvers.read(section, "solver", "pd");
   s.max_iterations = static_cast<int>(section.getInt("iterations"));
   s.tolerance = section.getReal("tolerance");
   s.fixed_budget = section.getBool("fixed_budget");
-  s.preconditioner = section.getString("preconditioner") == "hessian"
-                         ? SensitivityPreconditioner::Hessian
-                         : SensitivityPreconditioner::PdMatrix;
-  // Written in the file (not a schema default) next to solver: local_global, which has no
+  s.preconditioner = kPreconditioners.read(section, "preconditioner", "pd");
+  // Written by the user (not a schema default) next to solver: local_global, which has no
   // linear solve to precondition.
-  if (s.solver == ForwardSolver::LocalGlobal && section.at("preconditioner").location().line > 0)
+  if (s.solver == ForwardSolver::LocalGlobal && section.written("preconditioner"))
     throw section.errorAt("preconditioner",
                           "preconditioner applies to solver: newton only (local_global solves "
                           "with the constant PD matrix)",
@@ -147,34 +153,15 @@ std::shared_ptr<const ParameterSchema> pdSchema() {
     auto s = std::make_shared<ParameterSchema>();
     s->section("mesh", meshSchema()).required().doc("the simulation mesh");
     s->nodeSet("fixed").optional().doc("nodes held at their rest positions");
-    s->real("youngs_modulus").unit("Pa").defaultValue(1e4).greaterThan(0).doc("Young's modulus E");
-    s->real("poisson_ratio")
-        .defaultValue(0.4)
-        .min(0.0)
-        .lessThan(0.5)
-        .doc("Poisson's ratio nu (Lame parameters of 3D / plane strain)");
-    s->real("density").unit("kg/m^3").defaultValue(1000.0).greaterThan(0).doc(
-        "mass density; lumped masses density * measure / nodes per element (times thickness "
-        "for triangles)");
-    s->real("thickness")
-        .unit("m")
-        .defaultValue(1.0)
-        .greaterThan(0)
-        .doc(
-            "thickness of triangle meshes (planar and surfaces): scales masses and energy weights "
-            "(1 m reproduces the authors' 2D set-up)");
-    s->real("dt").unit("s").optional().greaterThan(0).doc(
-        "time step of step(); default: the pipeline's dt");
-    s->realVector("gravity", 2, 3)
-        .unit("m/s^2")
-        .optional()
-        .doc("gravity acceleration, size d; default zero");
+    addMaterialParameters(*s);
+    addTimeStepParameter(*s);
+    addGravityParameter(*s);
     s->section("strain", strainSchema()).doc("corotational strain energy");
     s->section("volume", volumeSchema()).doc("volume / area preservation energy");
     s->section("bending", bendingSchema()).doc("bending energy (surfaces)");
-    s->section("step", iterationSchema("local_global", 10, 1e-6, "step()"))
+    s->section("step", iterationSchema(ForwardSolver::LocalGlobal, 10, 1e-6, "step()"))
         .doc("implicit-Euler step solver (the authors: 10 local/global iterations)");
-    s->section("static", iterationSchema("newton", 100, 1e-10, "solveStatic()"))
+    s->section("static", iterationSchema(ForwardSolver::Newton, 100, 1e-10, "solveStatic()"))
         .doc("quasi-static equilibrium solver");
     s->section("jacobian", jacobianSchema()).doc("sensitivity (Jacobian, VJP) solver");
     s->integer("threads").defaultValue(1).min(1).max(256).doc(
@@ -187,14 +174,11 @@ std::shared_ptr<const ParameterSchema> pdSchema() {
 PdSettings parseSettings(const Value& params, const PluginContext& context, int dimension) {
   PdSettings s;
   MaterialSettings& m = s.material;
-  m.youngs_modulus = params.getReal("youngs_modulus");
-  m.poisson_ratio = params.getReal("poisson_ratio");
-  m.density = params.getReal("density");
-  m.thickness = params.getReal("thickness");
-  const Value strain = sectionOrDefaults(params, "strain", strainSchema());
+  static_cast<IsotropicMaterial&>(m) = readMaterialParameters(params);
+  const Value strain = sectionOrDefaults(params, "strain");
   m.strain_enabled = strain.getBool("enabled");
   if (strain.has("stiffness")) m.strain_stiffness = strain.getReal("stiffness");
-  const Value volume = sectionOrDefaults(params, "volume", volumeSchema());
+  const Value volume = sectionOrDefaults(params, "volume");
   m.volume_enabled = volume.getBool("enabled");
   if (volume.has("stiffness")) m.volume_stiffness = volume.getReal("stiffness");
   const Vector range = volume.getVector("range");
@@ -205,36 +189,27 @@ PdSettings parseSettings(const Value& params, const PluginContext& context, int 
                          "min must not exceed max, got [" + std::to_string(range(0)) + ", " +
                              std::to_string(range(1)) + "]",
                          "pd");
-  const Value bending = sectionOrDefaults(params, "bending", bendingSchema());
+  const Value bending = sectionOrDefaults(params, "bending");
   m.bending_enabled = bending.getBool("enabled");
   m.bending_stiffness = bending.getReal("stiffness");
   if (!m.strain_enabled && !m.volume_enabled && !(m.bending_enabled && dimension == 3))
     throw params.error("no energy enabled: enable strain, volume or bending", "pd");
+  // The shared material bounds allow -1 < nu < 0; PD's volume energy weighs its projection by
+  // k * lambda by default, and a negative weight is no projective constraint.
+  if (m.volume_enabled && !m.volume_stiffness && m.poisson_ratio < 0.0)
+    throw params.errorAt("poisson_ratio",
+                         "nu < 0 makes Lame's lambda negative, and with it the default volume "
+                         "stiffness k * lambda: give volume.stiffness, disable volume, or use "
+                         "nu >= 0",
+                         "pd");
 
-  s.dt = params.has("dt") ? params.getReal("dt") : context.dt;
-  if (!(s.dt > 0.0))
-    throw params.error("dt must be > 0 (the pipeline's dt is used by default)", "pd");
-  s.gravity = Vector::Zero(dimension);
-  if (params.has("gravity")) {
-    const Vector g = params.getVector("gravity");
-    if (g.size() != dimension)
-      throw params.errorAt("gravity",
-                           "expected " + std::to_string(dimension) +
-                               " components (the mesh's dimension), got " +
-                               std::to_string(g.size()),
-                           "pd");
-    s.gravity = g;
-  }
-  s.step = readIterations(
-      sectionOrDefaults(params, "step", iterationSchema("local_global", 10, 1e-6, "step()")));
-  s.statics = readIterations(
-      sectionOrDefaults(params, "static", iterationSchema("newton", 100, 1e-10, "solveStatic()")));
-  const Value jac = sectionOrDefaults(params, "jacobian", jacobianSchema());
-  s.jacobian.solver = jac.getString("solver") == "fixed_point" ? SensitivitySolver::FixedPoint
-                                                               : SensitivitySolver::Krylov;
-  s.jacobian.preconditioner = jac.getString("preconditioner") == "hessian"
-                                  ? SensitivityPreconditioner::Hessian
-                                  : SensitivityPreconditioner::PdMatrix;
+  s.dt = readTimeStep(params, context, "pd");
+  s.gravity = readGravity(params, dimension, "pd");
+  s.step = readIterations(sectionOrDefaults(params, "step"));
+  s.statics = readIterations(sectionOrDefaults(params, "static"));
+  const Value jac = sectionOrDefaults(params, "jacobian");
+  s.jacobian.solver = kSensitivitySolvers.read(jac, "solver", "pd");
+  s.jacobian.preconditioner = kPreconditioners.read(jac, "preconditioner", "pd");
   if (s.jacobian.solver == SensitivitySolver::FixedPoint &&
       s.jacobian.preconditioner == SensitivityPreconditioner::Hessian) {
     throw jac.errorAt("preconditioner",

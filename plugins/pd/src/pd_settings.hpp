@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 
+#include "softafford/material_parameters.hpp"
 #include "softafford/parameter_schema.hpp"
 #include "softafford/plugin_context.hpp"
 #include "softafford/types.hpp"
@@ -17,11 +18,9 @@ enum class SensitivitySolver { Krylov, FixedPoint };
 /// per contact set) or the exact Hessian H_ff, factored and reused while it preconditions well.
 enum class SensitivityPreconditioner { PdMatrix, Hessian };
 
-struct MaterialSettings {
-  double youngs_modulus = 1e4;  ///< Pa
-  double poisson_ratio = 0.4;
-  double density = 1000.0;  ///< kg/m^3
-  double thickness = 1.0;   ///< m, triangle meshes (planar and surfaces)
+/// E, nu, density, thickness (triangle meshes, planar and surfaces) and mu(), lambda() from
+/// the SDK's IsotropicMaterial; the energies' settings here.
+struct MaterialSettings : IsotropicMaterial {
   bool strain_enabled = true;
   std::optional<double> strain_stiffness;  ///< Pa; default 2 mu
   bool volume_enabled = true;
@@ -29,11 +28,6 @@ struct MaterialSettings {
   double volume_min = 1.0, volume_max = 1.0;
   bool bending_enabled = true;
   double bending_stiffness = 0.5;  ///< J, surfaces only
-
-  double mu() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
-  double lambda() const {
-    return youngs_modulus * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio));
-  }
 };
 
 struct IterationSettings {

@@ -53,7 +53,8 @@ ConfigError stepMatrixConfigError(const Value& params, const Value& pipeline_dt,
       params.has("dt")
           ? Suspect{"dt", settings.dt, 1e-9, 1e3, &params, "dt"}
           : Suspect{"dt (the pipeline's control period: this model has no dt)", settings.dt, 1e-9,
-                    1e3, pipeline_dt.location().line > 0 ? &pipeline_dt : nullptr, nullptr},
+                    1e3, pipeline_dt.isNull() || pipeline_dt.isDefault() ? nullptr : &pipeline_dt,
+                    nullptr},
       {"the mesh's element size", elementSize(mesh), 1e-7, 1e3, mesh_host, mesh_key},
       {"youngs_modulus", settings.material.youngs_modulus, 1e-3, 1e12, &params, "youngs_modulus"},
   };

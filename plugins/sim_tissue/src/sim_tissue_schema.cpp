@@ -2,6 +2,7 @@
 
 #include "softafford/mesh_io.hpp"
 #include "softafford/plugin_kind.hpp"
+#include "softafford/strain.hpp"
 
 namespace softafford::sim_tissue {
 
@@ -13,8 +14,7 @@ std::shared_ptr<const ParameterSchema> simTissueSchema() {
           "the world's own tissue model, e.g. {plugin: pd, mesh: {generate: rectangle, "
           "size: [0.1, 0.1], spacing: 0.005}, ...}: finer than, and with another material "
           "than, the controller's model");
-  schema->choice("dynamics", {"dynamic", "quasi_static"})
-      .defaultValue("dynamic")
+  schema->choice("dynamics", kWorldDynamics, WorldDynamics::Dynamic)
       .doc(
           "dynamic: implicit steps of the model's own time step; quasi_static: `substeps` "
           "equilibrium solves per control period");
@@ -69,8 +69,7 @@ std::shared_ptr<const ParameterSchema> simTissueSchema() {
       .doc(
           "mesh whose node numbers the pipeline's contacts and markers use when the "
           "pipeline has no model (usually the 121-node controller mesh)");
-  schema->choice("frame_strain", {"area_ratio", "max_stretch", "green"})
-      .defaultValue("area_ratio")
+  schema->choice("frame_strain", kStrainMeasures, StrainMeasure::AreaRatio)
       .doc("strain measure written as cell data `strain` in the world's .vtu frames");
   schema->boolean("fail_on_unconverged")
       .defaultValue(false)

@@ -22,9 +22,17 @@
 
 #include <memory>
 
+#include "softafford/choice_table.hpp"
 #include "softafford/parameter_schema.hpp"
 
 namespace softafford::sim_tissue {
+
+/// `dynamics`: implicit steps of the world model, or equilibrium solves.
+enum class WorldDynamics { Dynamic, QuasiStatic };
+inline constexpr auto kWorldDynamics = choiceTable<WorldDynamics>({
+    {"dynamic", WorldDynamics::Dynamic},
+    {"quasi_static", WorldDynamics::QuasiStatic},
+});
 
 std::shared_ptr<const ParameterSchema> simTissueSchema();
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "point_text.hpp"
+#include "sim_tissue_schema.hpp"
 #include "softafford/interrupt.hpp"
 #include "softafford/mesh_io.hpp"
 #include "softafford/node_selection.hpp"
@@ -29,7 +30,8 @@ std::shared_ptr<DeformationModel> createDeformationModel(PluginFactory* factory,
 
 SimTissueOptions simTissueOptions(const Value& params, const PluginContext& context) {
   SimTissueOptions options;
-  options.quasi_static = params.getString("dynamics") == "quasi_static";
+  options.quasi_static =
+      kWorldDynamics.read(params, "dynamics", kPlugin) == WorldDynamics::QuasiStatic;
   if (params.has("substeps")) options.substeps = static_cast<int>(params.getInt("substeps"));
   options.max_substeps = static_cast<int>(params.getInt("max_substeps"));
   options.control_dt = context.dt;
@@ -41,8 +43,7 @@ SimTissueOptions simTissueOptions(const Value& params, const PluginContext& cont
   options.markers.latency_frames = static_cast<int>(params.getInt("latency_frames"));
   options.markers.rate =
       params.has("marker_rate") ? params.getReal("marker_rate") : 1.0 / context.dt;
-  options.frame_strain =
-      strainMeasureFromName(params.getString("frame_strain")).value_or(StrainMeasure::AreaRatio);
+  options.frame_strain = kStrainMeasures.read(params, "frame_strain", kPlugin);
   options.fail_on_unconverged = params.getBool("fail_on_unconverged");
   options.seed = context.seed;
   return options;

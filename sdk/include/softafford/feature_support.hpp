@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "softafford/parameter_schema.hpp"
 #include "softafford/types.hpp"
 #include "softafford/value.hpp"
 
@@ -37,6 +38,26 @@ void checkFeatureDimension(const Value& params, int dimension, const std::string
 /// Any other size, a negative or a non-finite entry throws ConfigError at `params[key]`.
 Vector expandFeatureWeights(const Value& params, const std::string& key, int primary, int total,
                             double extra_weight, const std::string& plugin);
+
+/// A feature's scalar target given as `target` (absolute) or as `target_factor` (a multiple
+/// of the value in the initial state), as the distance feature and the example feature do.
+struct FeatureTargetKeys {
+  std::string quantity;         ///< what the target is, for docs and messages: "distance"
+  std::string unit;             ///< unit of `target`: "m"
+  bool positive = false;        ///< `target` must be > 0 (otherwise any finite number)
+  std::string factor_examples;  ///< appended to target_factor's doc: "1.05 stretch"
+};
+
+/// Declares `target` (optional) and `target_factor` (default 1, > 0) in `schema`.
+void addFeatureTargetParameters(ParameterSchema& schema, const FeatureTargetKeys& keys);
+
+/// Throws ConfigError at `target_factor` when `target` is given with a target_factor other
+/// than 1: the two are alternatives.
+void checkFeatureTarget(const Value& params, const FeatureTargetKeys& keys,
+                        const std::string& plugin);
+
+/// The target: `target` if given, else target_factor * `initial` (the value at s0).
+double featureTarget(const Value& params, double initial);
 
 /// Position (d entries, m) of pipeline marker `marker` in the stacked marker vector s.
 inline auto markerPosition(const Vector& s, int dimension, int marker) {

@@ -7,7 +7,7 @@
 //   ParameterSchema schema;
 //   schema.real("youngs_modulus").unit("Pa").defaultValue(1e4).greaterThan(0)
 //         .doc("Young's modulus E");
-//   schema.choice("mode", {"step", "static"}).defaultValue("static").doc("Jacobian mode");
+//   schema.choice("mode", kModes, Mode::Static).doc("Jacobian mode");  // a ChoiceTable
 //   schema.realVector("size", 2, 3).unit("m").required().doc("edge lengths [Lx, Ly(, Lz)]");
 #pragma once
 
@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "softafford/choice_table.hpp"
 #include "softafford/config_error.hpp"
 #include "softafford/value.hpp"
 
@@ -142,6 +143,19 @@ class ParameterSchema {
   ParameterSpec& real(std::string name) { return add(std::move(name), ParameterType::Real); }
   ParameterSpec& string(std::string name) { return add(std::move(name), ParameterType::String); }
   ParameterSpec& path(std::string name) { return add(std::move(name), ParameterType::Path); }
+  /// A choice decoded into an enum: the allowed names come from `table` (choice_table.hpp),
+  /// and the plugin reads the value back with table.read(params, name), never by comparing
+  /// strings. With `default_value`, the default is that value's name.
+  template <typename Enum, std::size_t N>
+  ParameterSpec& choice(std::string name, const ChoiceTable<Enum, N>& table) {
+    return choice(std::move(name), table.names());
+  }
+  template <typename Enum, std::size_t N>
+  ParameterSpec& choice(std::string name, const ChoiceTable<Enum, N>& table, Enum default_value) {
+    return choice(std::move(name), table)
+        .defaultValue(Value::string(std::string(table.name(default_value))));
+  }
+  /// A choice among names kept as text (a choice decoded into an enum uses a ChoiceTable).
   ParameterSpec& choice(std::string name, std::vector<std::string> options);
   /// A real vector of size in [min_size, max_size] (equal for a fixed size).
   ParameterSpec& realVector(std::string name, int min_size, int max_size);

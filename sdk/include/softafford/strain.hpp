@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "softafford/choice_table.hpp"
+
 namespace softafford {
 
 /// Scalar strain per element, from the deformation gradient F (for triangles in 3D, F is the
@@ -15,7 +17,14 @@ enum class StrainMeasure {
   Green,       ///< largest eigenvalue of E = (F^T F - I) / 2
 };
 
-const char* strainMeasureName(StrainMeasure m);  ///< "area_ratio", "max_stretch", "green"
+/// The names of the measures, for a schema choice (ParameterSchema::choice) and its reading.
+inline constexpr auto kStrainMeasures = choiceTable<StrainMeasure>({
+    {"area_ratio", StrainMeasure::AreaRatio},
+    {"max_stretch", StrainMeasure::MaxStretch},
+    {"green", StrainMeasure::Green},
+});
+/// "area_ratio", "max_stretch", "green"; and back (by kStrainMeasures).
+const char* strainMeasureName(StrainMeasure m);
 std::optional<StrainMeasure> strainMeasureFromName(const std::string& name);
 
 /// Bounds on a strain measure over every element: min <= strain_e <= max.

@@ -63,6 +63,15 @@ class Value {
   /// Sets the path of this value and, recursively, of its children.
   void assignPaths(const std::string& root_path);
 
+  /// Whether the user wrote this value: false for one ParameterSchema::validate filled in
+  /// from a schema default (and for everything inside it), true for one written in the
+  /// configuration (file or --set) or built in code.
+  bool isDefault() const { return is_default_; }
+  /// Marks this value and, recursively, its children as a schema default (or not).
+  void markDefault(bool is_default = true);
+  /// For a map: `key` is present, not null, and written by the user (not a schema default).
+  bool written(const std::string& key) const;
+
   // Scalar access: throws ConfigError (at this value's location) on a type mismatch.
   bool asBool() const;
   std::int64_t asInt() const;
@@ -112,6 +121,7 @@ class Value {
   SourceLocation location_;
   SourceLocation key_location_;
   std::string path_;
+  bool is_default_ = false;
 };
 
 }  // namespace softafford

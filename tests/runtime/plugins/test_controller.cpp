@@ -6,12 +6,15 @@
 namespace softafford::testing_plugins {
 namespace {
 
+enum class Injection { None, Oversize, NaN };
+constexpr auto kInjections = choiceTable<Injection>(
+    {{"none", Injection::None}, {"oversize", Injection::Oversize}, {"nan", Injection::NaN}});
+
 std::shared_ptr<const ParameterSchema> schema() {
   auto s = std::make_shared<ParameterSchema>();
   s->boolean("use_model").defaultValue(false).doc("descend through the model's VJP");
   s->real("gain").defaultValue(0.5).greaterThan(0).doc("step = -gain * gradient");
-  s->choice("inject", {"none", "oversize", "nan"})
-      .defaultValue("none")
+  s->choice("inject", kInjections, Injection::None)
       .doc("return a bad action from step inject_after on");
   s->integer("inject_after").defaultValue(0).min(0).doc("first step with the injected action");
   return s;
@@ -22,7 +25,7 @@ class GradientController final : public Controller {
   GradientController(const Value& params, const PluginContext&)
       : use_model_(params.getBool("use_model")),
         gain_(params.getReal("gain")),
-        inject_(params.getString("inject")),
+        inject_(kInjections.read(params, "inject")),
         inject_after_(static_cast<int>(params.getInt("inject_after"))) {}
   bool requiresModel() const override { return use_model_; }
   Vector computeAction(const ControlInput& in) override {
@@ -41,8 +44,8 @@ class GradientController final : public Controller {
       for (int j = 0; j < l; ++j) action.segment(d * j, d) = -gain_ * mean;
     }
     if (in.step >= inject_after_) {
-      if (inject_ == "oversize") action.setConstant(1.0);
-      if (inject_ == "nan") action[0] = std::numeric_limits<double>::quiet_NaN();
+      if (inject_ == Injection::Oversize) action.setConstant(1.0);
+      if (inject_ == Injection::NaN) action[0] = std::numeric_limits<double>::quiet_NaN();
     }
     return action;
   }
@@ -50,7 +53,7 @@ class GradientController final : public Controller {
  private:
   bool use_model_;
   double gain_;
-  std::string inject_;
+  Injection inject_;
   int inject_after_;
 };
 
