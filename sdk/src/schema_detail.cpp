@@ -102,6 +102,7 @@ void replaceKeepingOrigin(Value& v, Value replacement) {
   replacement.setLocation(v.location());
   replacement.setKeyLocation(v.keyLocation());
   replacement.assignPaths(v.path());
+  if (v.isDefault()) replacement.markDefault();  // a default stays one when re-validated
   v = std::move(replacement);
 }
 

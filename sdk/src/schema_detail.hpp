@@ -35,7 +35,7 @@ std::string formatNumber(double x);
 std::string given(const Value& v);
 /// "a, b, c".
 std::string joinWords(const std::vector<std::string>& words, const std::string& separator = ", ");
-/// Replaces `v` by `replacement`, keeping v's location, key location and path.
+/// Replaces `v` by `replacement`, keeping v's location, key location, path and default mark.
 void replaceKeepingOrigin(Value& v, Value replacement);
 
 /// "2 to 3 numbers", "3 numbers", "at least 1 number", "numbers".
