@@ -6,14 +6,19 @@
 #include "softafford/config_error.hpp"
 
 namespace softafford::jacobian_transpose {
+namespace {
+
+constexpr auto kJacobianModes =
+    choiceTable<JacobianMode>({{"static", JacobianMode::Static}, {"step", JacobianMode::Step}});
+
+}  // namespace
 
 std::shared_ptr<const ParameterSchema> jacobianTransposeSchema() {
   auto schema = std::make_shared<ParameterSchema>();
   schema->real("gain").unit("1/s").defaultValue(1.0).greaterThan(0.0).doc(
       "contact velocity per unit loss gradient: v = -gain * dL/dy (dL/dy in m for a "
       "loss in m^2)");
-  schema->choice("jacobian", {"static", "step"})
-      .defaultValue("static")
+  schema->choice("jacobian", kJacobianModes, JacobianMode::Static)
       .doc(
           "static: quasi-static equilibrium sensitivity; step: sensitivity of one implicit "
           "step (paper eq. 15, inertia included)");
@@ -25,7 +30,7 @@ namespace {
 JacobianTransposeOptions optionsFrom(const Value& params) {
   JacobianTransposeOptions options;
   options.gain = params.getReal("gain");
-  options.mode = params.getString("jacobian") == "step" ? JacobianMode::Step : JacobianMode::Static;
+  options.mode = kJacobianModes.read(params, "jacobian", "jacobian_transpose");
   return options;
 }
 

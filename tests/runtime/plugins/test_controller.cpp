@@ -10,12 +10,16 @@
 namespace softafford::testing_plugins {
 namespace {
 
+enum class Injection { None, Oversize, NaN, ReportLimits };
+constexpr auto kInjections = choiceTable<Injection>(
+    {{"none", Injection::None}, {"oversize", Injection::Oversize}, {"nan", Injection::NaN},
+     {"report_limits", Injection::ReportLimits}});
+
 std::shared_ptr<const ParameterSchema> schema() {
   auto s = std::make_shared<ParameterSchema>();
   s->boolean("use_model").defaultValue(false).doc("descend through the model's VJP");
   s->real("gain").defaultValue(0.5).greaterThan(0).doc("step = -gain * gradient");
-  s->choice("inject", {"none", "oversize", "nan", "report_limits"})
-      .defaultValue("none")
+  s->choice("inject", kInjections, Injection::None)
       .doc(
           "return a bad action from step inject_after on (report_limits: throw a fault naming "
           "ControlInput::limits)");
@@ -30,7 +34,7 @@ class GradientController final : public Controller {
   GradientController(const Value& params, const PluginContext&)
       : use_model_(params.getBool("use_model")),
         gain_(params.getReal("gain")),
-        inject_(params.getString("inject")),
+        inject_(kInjections.read(params, "inject")),
         inject_after_(static_cast<int>(params.getInt("inject_after"))),
         status_prefix_(params.getString("status")) {}
   bool requiresModel() const override { return use_model_; }
@@ -49,7 +53,7 @@ class GradientController final : public Controller {
       for (int i = 0; i < e; ++i) mean += dL_ds.segment(d * i, d) / e;
       for (int j = 0; j < l; ++j) action.segment(d * j, d) = -gain_ * mean;
     }
-    if (in.step >= inject_after_ && inject_ == "report_limits") {
+    if (in.step >= inject_after_ && inject_ == Injection::ReportLimits) {
       char text[200];
       std::snprintf(text, sizeof(text), "limits: max_action_norm %.17g, strain ",
                     in.limits.max_action_norm);
@@ -65,8 +69,8 @@ class GradientController final : public Controller {
       throw RuntimeFault(report);
     }
     if (in.step >= inject_after_) {
-      if (inject_ == "oversize") action.setConstant(1.0);
-      if (inject_ == "nan") action[0] = std::numeric_limits<double>::quiet_NaN();
+      if (inject_ == Injection::Oversize) action.setConstant(1.0);
+      if (inject_ == Injection::NaN) action[0] = std::numeric_limits<double>::quiet_NaN();
     }
     if (!status_prefix_.empty()) {
       char norm[32];
@@ -80,7 +84,7 @@ class GradientController final : public Controller {
  private:
   bool use_model_;
   double gain_;
-  std::string inject_;
+  Injection inject_;
   int inject_after_;
   std::string status_prefix_, status_;
 };
