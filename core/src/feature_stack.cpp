@@ -81,10 +81,15 @@ Matrix FeatureStack::jacobian(const Vector& s) const {
   return J;
 }
 
-Vector FeatureStack::target(const Vector& s0) const {
+void FeatureStack::setReference(const Vector& s0) {
+  for (const Entry& entry : entries_) entry.feature->setReference(s0);
+}
+
+Vector FeatureStack::target(const Vector& s0) {
+  setReference(s0);
   Vector kappa_target(size_);
   for (int i = 0; i < featureCount(); ++i) {
-    const Vector t = entries_[i].feature->target(s0);
+    const Vector t = entries_[i].feature->target();
     checkResult(i, t, "target()");
     kappa_target.segment(entries_[i].offset, entries_[i].size) = t;
   }
@@ -118,8 +123,9 @@ Vector FeatureStack::lossGradient(const Vector& s, const Vector& kappa_target) c
 }
 
 bool FeatureStack::targetMarkerPositions(const Vector& s0, Vector& positions,
-                                         std::vector<bool>& used) const {
+                                         std::vector<bool>& used) {
   constexpr double kAgreement = 1e-12;  // m
+  setReference(s0);
   if (positions.size() != s0.size()) positions = s0;
   used.clear();
   std::vector<int> owner;  // marker -> feature that set its target
@@ -127,7 +133,7 @@ bool FeatureStack::targetMarkerPositions(const Vector& s0, Vector& positions,
   for (int i = 0; i < featureCount(); ++i) {
     Vector feature_positions = positions;
     std::vector<bool> feature_used;
-    if (!entries_[i].feature->targetMarkerPositions(s0, feature_positions, feature_used)) continue;
+    if (!entries_[i].feature->targetMarkerPositions(feature_positions, feature_used)) continue;
     const std::size_t e = feature_used.size();
     if (e == 0 || s0.size() % static_cast<Index>(e) != 0 || feature_positions.size() != s0.size()) {
       throw RuntimeFault(label(i) + ": targetMarkerPositions() gave " + std::to_string(e) +

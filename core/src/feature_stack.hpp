@@ -43,9 +43,13 @@ class FeatureStack {
   Vector value(const Vector& s) const;
   /// dkappa/ds, o x (d*e).
   Matrix jacobian(const Vector& s) const;
-  /// kappa* (o), resolved from the initial marker positions s0. Call once, before value():
-  /// some features latch a reference from s0 (distance with line_deviation).
-  Vector target(const Vector& s0) const;
+  /// Gives every feature the reference marker positions s0 (d*e, m), the markers the run
+  /// starts from (FeatureDescriptor::setReference). Call it before value() and jacobian():
+  /// some features measure from the reference (distance with line_deviation). target(s0)
+  /// and targetMarkerPositions(s0, ...) call it.
+  void setReference(const Vector& s0);
+  /// kappa* (o) for the reference s0: setReference(s0), then every feature's target().
+  Vector target(const Vector& s0);
   /// Diagonal of Q (o).
   Vector weights() const { return weights_; }
 
@@ -59,12 +63,12 @@ class FeatureStack {
   /// The same, evaluating value() and jacobian() at s.
   Vector lossGradient(const Vector& s, const Vector& kappa_target) const;
 
-  /// Target marker positions from every feature that defines them. `positions` (d*e) should
-  /// hold s0 (markers no feature targets keep their entries); `used` gets e entries, true for
-  /// targeted markers. Returns false if no feature defines targets (`used` all false, or
-  /// empty when no feature reported e). Two features giving one marker different targets
-  /// (by more than 1e-12 m) throw RuntimeFault.
-  bool targetMarkerPositions(const Vector& s0, Vector& positions, std::vector<bool>& used) const;
+  /// Target marker positions, for the reference s0 (setReference(s0) first), from every
+  /// feature that defines them. `positions` (d*e) should hold s0 (markers no feature targets
+  /// keep their entries); `used` gets e entries, true for targeted markers. Returns false if
+  /// no feature defines targets (`used` all false, or empty when no feature reported e). Two
+  /// features giving one marker different targets (by more than 1e-12 m) throw RuntimeFault.
+  bool targetMarkerPositions(const Vector& s0, Vector& positions, std::vector<bool>& used);
 
  private:
   struct Entry {

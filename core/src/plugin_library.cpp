@@ -19,11 +19,6 @@ std::string canonical(const std::string& path) {
   return ec ? path : p.string();
 }
 
-bool isKnownKind(int kind) {
-  return kind >= static_cast<int>(PluginKind::DeformationModel) &&
-         kind <= static_cast<int>(PluginKind::SimulatedWorld);
-}
-
 }  // namespace
 
 PluginLibrary::PluginLibrary(std::string path, void* handle, const PluginDescriptor* descriptor)
@@ -75,7 +70,7 @@ std::shared_ptr<PluginLibrary> PluginLibrary::open(const std::string& path) {
          SOFTAFFORD_TOOLCHAIN_TAG + "'");
   }
   if (!descriptor->name || !*descriptor->name) fail("plugin descriptor has no name");
-  if (!isKnownKind(descriptor->kind)) {
+  if (!isPluginKind(descriptor->kind)) {
     fail("plugin '" + std::string(descriptor->name) + "' has unknown kind " +
          std::to_string(descriptor->kind));
   }

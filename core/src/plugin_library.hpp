@@ -33,6 +33,27 @@ class PluginLibrary {
   PluginKind kind() const { return static_cast<PluginKind>(descriptor_->kind); }
   const ParameterSchema& schema() const { return *descriptor_->schema(); }
 
+  /// Calls the plugin's factory: an instance of `Interface`, which must be the interface of
+  /// this library's kind (else PluginLoadError). The instance holds `library`, so the library
+  /// stays loaded while it lives. Returns null and fills `error` when the factory fails.
+  /// The descriptor's C callbacks pass the instance as void*; this is the one place that
+  /// types it, after the kind check.
+  template <PluginInterface Interface>
+  static std::shared_ptr<Interface> create(const std::shared_ptr<PluginLibrary>& library,
+                                           const Value& params, const PluginContext& context,
+                                           PluginError& error) {
+    if (library->kind() != pluginKindOf<Interface>) {
+      throw PluginLoadError(library->path() + ": plugin '" + library->name() + "' is a " +
+                            pluginKindName(library->kind()) + " plugin, not a " +
+                            pluginKindName(pluginKindOf<Interface>) + " plugin");
+    }
+    void* instance = library->descriptor_->create(&params, &context, &error);
+    if (!instance) return nullptr;
+    auto destroy = library->descriptor_->destroy;
+    return std::shared_ptr<Interface>(static_cast<Interface*>(instance),
+                                      [library, destroy](Interface* p) { destroy(p); });
+  }
+
  private:
   PluginLibrary(std::string path, void* handle, const PluginDescriptor* descriptor);
   std::string path_;

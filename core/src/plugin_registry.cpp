@@ -183,7 +183,7 @@ void PluginRegistry::validateSection(Value& section, PluginKind kind, std::vecto
                   });
 }
 
-std::shared_ptr<void> PluginRegistry::createRaw(const Value& section, PluginKind kind) {
+std::shared_ptr<PluginLibrary> PluginRegistry::libraryFor(const Value& section, PluginKind kind) {
   const Value& plugin = section.at("plugin");
   std::shared_ptr<PluginLibrary> library;
   try {
@@ -194,18 +194,33 @@ std::shared_ptr<void> PluginRegistry::createRaw(const Value& section, PluginKind
   if (library->kind() != kind) {
     throw plugin.error(std::string("expected a ") + pluginKindName(kind) + " plugin");
   }
+  return library;
+}
+
+void PluginRegistry::throwFactoryError(const PluginError& error, const Value& section,
+                                       const PluginLibrary& library) {
+  if (error.is_config_error && error.diagnostics && !error.diagnostics->empty())
+    throw anchoredAt(ConfigError(*error.diagnostics), section);
+  throw RuntimeFault(library.name() + ": " + error.message);
+}
+
+template <PluginInterface Interface>
+std::shared_ptr<Interface> PluginRegistry::createAs(const Value& section) {
+  const auto library = libraryFor(section, pluginKindOf<Interface>);
   PluginContext context = context_;
   context.plugin_name = library->name();
   PluginError error;
-  void* instance = library->descriptor().create(&section, &context, &error);
-  if (!instance) {
-    if (error.is_config_error && error.diagnostics && !error.diagnostics->empty())
-      throw anchoredAt(ConfigError(*error.diagnostics), section);
-    throw RuntimeFault(library->name() + ": " + error.message);
-  }
-  auto destroy = library->descriptor().destroy;
-  // The deleter owns a reference to the library: it stays loaded while the instance lives.
-  return std::shared_ptr<void>(instance, [library, destroy](void* p) { destroy(p); });
+  auto instance = PluginLibrary::create<Interface>(library, section, context, error);
+  if (!instance) throwFactoryError(error, section, *library);
+  return instance;
 }
+
+#define SOFTAFFORD_DETAIL_REGISTRY_METHOD(INTERFACE, ID, NAME)                        \
+  std::shared_ptr<INTERFACE> PluginRegistry::createPlugin(const Value& section,       \
+                                                          PluginKindTag<INTERFACE>) { \
+    return createAs<INTERFACE>(section);                                              \
+  }
+SOFTAFFORD_PLUGIN_KINDS(SOFTAFFORD_DETAIL_REGISTRY_METHOD)
+#undef SOFTAFFORD_DETAIL_REGISTRY_METHOD
 
 }  // namespace softafford::core

@@ -40,19 +40,37 @@ class PluginRegistry : public PluginFactory {
   void validateSection(Value& section, PluginKind kind, std::vector<Diagnostic>& out,
                        const std::string& base_dir, CoreKeysForKind core_keys = nullptr);
 
-  /// Creates the plugin of an already validated section. The result keeps its library
-  /// loaded. Throws ConfigError (factory diagnostics, or a load error at `plugin:`) or
-  /// RuntimeFault.
-  std::shared_ptr<void> createRaw(const Value& section, PluginKind kind) override;
-  template <class Interface>
+  /// Creates the plugin of an already validated section as `Interface` (PluginFactory's
+  /// create<Interface>(section)). The result keeps its library loaded. Throws ConfigError
+  /// (factory diagnostics, or a load or kind error at `plugin:`) or RuntimeFault.
+  using PluginFactory::create;
+  /// The same, for callers that also name the kind: it must be Interface's kind.
+  template <PluginInterface Interface>
   std::shared_ptr<Interface> create(const Value& section, PluginKind kind) {
-    return std::static_pointer_cast<Interface>(createRaw(section, kind));
+    if (kind != pluginKindOf<Interface>)
+      throw RuntimeFault(std::string("PluginRegistry::create: kind ") + pluginKindName(kind) +
+                         " given for a " + pluginKindName(pluginKindOf<Interface>) + " plugin");
+    return create<Interface>(section);
   }
 
   /// Run-wide context copied into every factory call (plugin_name is filled per call).
   PluginContext& context() { return context_; }
 
+ protected:
+#define SOFTAFFORD_DETAIL_REGISTRY_METHOD(INTERFACE, ID, NAME) \
+  std::shared_ptr<INTERFACE> createPlugin(const Value& section, PluginKindTag<INTERFACE>) override;
+  SOFTAFFORD_PLUGIN_KINDS(SOFTAFFORD_DETAIL_REGISTRY_METHOD)
+#undef SOFTAFFORD_DETAIL_REGISTRY_METHOD
+
  private:
+  template <PluginInterface Interface>
+  std::shared_ptr<Interface> createAs(const Value& section);
+  /// The loaded library of a section's `plugin:` (ConfigError there if it cannot be loaded or
+  /// is not of `kind`).
+  std::shared_ptr<PluginLibrary> libraryFor(const Value& section, PluginKind kind);
+  /// Throws the factory's failure: its ConfigError (anchored in `section`) or a RuntimeFault.
+  [[noreturn]] static void throwFactoryError(const PluginError& error, const Value& section,
+                                             const PluginLibrary& library);
   std::vector<std::string> filesNamed(const std::string& name) const;
   /// "; FILE declares plugin 'NAME' ..." for every file on the path whose descriptor declares
   /// `name` under another file name (why `name` is not found), else "".

@@ -1,19 +1,14 @@
 #include "softafford/plugin_kind.hpp"
 
-#include <array>
 #include <utility>
 
 namespace softafford {
 namespace {
-constexpr std::array<std::pair<PluginKind, const char*>, 7> kKindNames{{
-    {PluginKind::DeformationModel, "model"},
-    {PluginKind::FeatureDescriptor, "feature"},
-    {PluginKind::AffordanceMetric, "affordance"},
-    {PluginKind::Controller, "controller"},
-    {PluginKind::SensorSource, "sensor"},
-    {PluginKind::Actuator, "actuator"},
-    {PluginKind::SimulatedWorld, "world"},
-}};
+constexpr std::pair<PluginKind, const char*> kKindNames[] = {
+#define SOFTAFFORD_DETAIL_KIND_NAME(INTERFACE, ID, NAME) {PluginKind::INTERFACE, NAME},
+    SOFTAFFORD_PLUGIN_KINDS(SOFTAFFORD_DETAIL_KIND_NAME)
+#undef SOFTAFFORD_DETAIL_KIND_NAME
+};
 }  // namespace
 
 const char* pluginKindName(PluginKind kind) {
@@ -26,6 +21,12 @@ std::optional<PluginKind> pluginKindFromName(const std::string& name) {
   for (const auto& [k, n] : kKindNames)
     if (name == n) return k;
   return std::nullopt;
+}
+
+bool isPluginKind(int value) {
+  for (const auto& [k, name] : kKindNames)
+    if (static_cast<int>(k) == value) return true;
+  return false;
 }
 
 }  // namespace softafford

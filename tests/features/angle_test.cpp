@@ -100,16 +100,16 @@ TEST(Angle, TargetsCosineAbsoluteOffsetAndLengths) {
                            {"target", Value::real(0.78)},
                            {"keep_lengths", Value::boolean(true)}},
                           2, 3);
-  const Vector t = cosine.target(s0);
+  const Vector t = targetAt(cosine, s0);
   EXPECT_EQ(t[0], 0.78);
   EXPECT_NEAR(t[1], 0.02, 1e-16);
   EXPECT_NEAR(t[2], 0.03, 1e-16);
   EXPECT_EQ(cosine.weights(), Vector3(1.0, 1e3, 1e3));  // setup.md: leg weight 1e3
   auto radians =
       makeAngle({{"form", Value::string("radians")}, {"target_offset", Value::real(-0.25)}}, 2, 3);
-  EXPECT_NEAR(radians.target(s0)[0], std::numbers::pi / 2 - 0.25, 1e-15);
+  EXPECT_NEAR(targetAt(radians, s0)[0], std::numbers::pi / 2 - 0.25, 1e-15);
   auto dot = makeAngle({}, 2, 3);
-  EXPECT_NEAR(dot.target(s0)[0], 0.0, 1e-18);
+  EXPECT_NEAR(targetAt(dot, s0)[0], 0.0, 1e-18);
   EXPECT_EQ(dot.size(), 1);
 }
 
@@ -118,7 +118,7 @@ TEST(Angle, OffsetLeavingTheCosineRangeIsAConfigError) {
   s0 << 0.0, 0.0, 0.02, 0.0, 0.02, 0.0001;  // nearly straight: cos ~ 1
   auto f = makeAngle(
       {{"form", Value::string("cosine")}, {"target_offset", Value::real(0.5, at(27, 22))}}, 2, 3);
-  const std::string message = configErrorOf([&] { f.target(s0); });
+  const std::string message = configErrorOf([&] { targetAt(f, s0); });
   EXPECT_NE(message.find("pipeline.yaml:27:22"), std::string::npos) << message;
 }
 

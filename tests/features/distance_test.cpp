@@ -46,7 +46,7 @@ TEST(Distance, JacobianMatchesFiniteDifferences) {
         auto f = makeDistance(
             {{"markers", Value::integers({3, 1})}, {"line_deviation", Value::boolean(line)}}, d, 4);
         const Vector s0 = randomMarkers(rng, d, 4);
-        f.target(s0);  // latches the line
+        f.setReference(s0);  // the initial line
         const Vector s = s0 + 0.3 * randomMarkers(rng, d, 4);
         const auto check = testing::checkFeatureJacobian(f, s);
         EXPECT_LE(check.max_relative_error, 1e-7) << check.describe();
@@ -62,11 +62,11 @@ TEST(Distance, TargetFromFactorOrAbsolute) {
   Vector s0(4);
   s0 << 0.0, 0.0, 0.03, 0.04;  // distance 0.05 m
   auto factor = makeDistance({{"target_factor", Value::real(1.15)}}, 2, 2);
-  EXPECT_NEAR(factor.target(s0)[0], 0.0575, 1e-15);
+  EXPECT_NEAR(targetAt(factor, s0)[0], 0.0575, 1e-15);
   auto absolute = makeDistance({{"target", Value::real(0.07)}}, 2, 2);
-  EXPECT_NEAR(absolute.target(s0)[0], 0.07, 1e-15);
+  EXPECT_NEAR(targetAt(absolute, s0)[0], 0.07, 1e-15);
   auto hold = makeDistance({}, 2, 2);
-  EXPECT_NEAR(hold.target(s0)[0], 0.05, 1e-15);
+  EXPECT_NEAR(targetAt(hold, s0)[0], 0.05, 1e-15);
 }
 
 TEST(Distance, LineDeviation2DIsSignedDistanceToInitialLine) {
@@ -74,7 +74,7 @@ TEST(Distance, LineDeviation2DIsSignedDistanceToInitialLine) {
       {{"line_deviation", Value::boolean(true)}, {"target_factor", Value::real(1.1)}}, 2, 2);
   Vector s0(4);
   s0 << 0.01, 0.02, 0.05, 0.02;  // horizontal line y = 0.02
-  const Vector target = f.target(s0);
+  const Vector target = targetAt(f, s0);
   ASSERT_EQ(f.size(), 3);
   EXPECT_NEAR(target[0], 0.044, 1e-15);
   EXPECT_EQ(target[1], 0.0);
@@ -95,7 +95,7 @@ TEST(Distance, LineDeviation3DSquaresSumToSquaredDistanceFromLine) {
   auto f = makeDistance({{"line_deviation", Value::boolean(true)}}, 3, 2);
   ASSERT_EQ(f.size(), 5);
   const Vector s0 = randomMarkers(rng, 3, 2);
-  f.target(s0);
+  f.setReference(s0);
   const Vector3 p0 = s0.head<3>(), direction = (s0.tail<3>() - p0).normalized();
   for (int trial = 0; trial < 20; ++trial) {
     const Vector s = s0 + 0.2 * randomMarkers(rng, 3, 2);
@@ -134,7 +134,7 @@ TEST(Distance, CoincidentMarkersAreARuntimeFault) {
   EXPECT_EQ(f.value(s)[0], 0.0);                                   // the value is defined...
   const std::string jac = runtimeFaultOf([&] { f.jacobian(s); });  // ...its derivative is not
   EXPECT_NE(jac.find("coincide"), std::string::npos) << jac;
-  const std::string target = runtimeFaultOf([&] { f.target(s); });
+  const std::string target = runtimeFaultOf([&] { targetAt(f, s); });
   EXPECT_NE(target.find("initial state"), std::string::npos) << target;
 }
 

@@ -74,7 +74,7 @@ TEST(FeatureStack, SizesOffsetsAndNames) {
 }
 
 TEST(FeatureStack, ValueJacobianAndTargetsStackTheFeatures) {
-  const FeatureStack stack = threeFeatures();
+  FeatureStack stack = threeFeatures();
   std::mt19937 rng(3);
   const Vector s0 = randomMarkers(rng, kDim, kMarkers);
   const Vector target = stack.target(s0);
@@ -85,7 +85,7 @@ TEST(FeatureStack, ValueJacobianAndTargetsStackTheFeatures) {
     const auto& f = stack.feature(i);
     EXPECT_EQ(kappa.segment(stack.offset(i), f.size()), f.value(s));
     EXPECT_EQ(J.middleRows(stack.offset(i), f.size()), f.jacobian(s));
-    EXPECT_EQ(target.segment(stack.offset(i), f.size()), f.target(s0));
+    EXPECT_EQ(target.segment(stack.offset(i), f.size()), f.target());
   }
   EXPECT_NEAR(target[0], 1.1 * (s0.segment<3>(3) - s0.segment<3>(0)).norm(), 1e-15);
   EXPECT_EQ(target.segment<4>(1), Eigen::Vector4d::Zero());
@@ -104,7 +104,7 @@ TEST(FeatureStack, WeightsAreConcatenated) {
 }
 
 TEST(FeatureStack, LossAndGradient) {
-  const FeatureStack stack = threeFeatures();
+  FeatureStack stack = threeFeatures();
   std::mt19937 rng(11);
   const Vector s0 = randomMarkers(rng, kDim, kMarkers);
   const Vector target = stack.target(s0);
@@ -134,7 +134,7 @@ TEST(FeatureStack, LossAndGradient) {
 }
 
 TEST(FeatureStack, TargetMarkerPositionsFromMultiPoint) {
-  const FeatureStack stack = threeFeatures();
+  FeatureStack stack = threeFeatures();
   std::mt19937 rng(5);
   const Vector s0 = randomMarkers(rng, kDim, kMarkers);
   stack.target(s0);
@@ -145,6 +145,20 @@ TEST(FeatureStack, TargetMarkerPositionsFromMultiPoint) {
   EXPECT_EQ(positions.head(9), s0.head(9));
   EXPECT_TRUE(positions.segment<3>(9).isApprox(s0.segment<3>(9) + Vector3(0.01, 0, -0.02)));
   EXPECT_TRUE(positions.segment<3>(12).isApprox(s0.segment<3>(12) + Vector3(0.01, 0, -0.02)));
+}
+
+TEST(FeatureStack, ANewReferenceReplacesTheOldOne) {
+  // The reference is set only by setReference() (here through target(s0)); nothing is kept
+  // from an earlier one: the distance target and the initial line follow s1.
+  FeatureStack stack = threeFeatures();
+  std::mt19937 rng(8);
+  const Vector s0 = randomMarkers(rng, kDim, kMarkers);
+  const Vector s1 = s0 + 0.5 * randomMarkers(rng, kDim, kMarkers);
+  stack.target(s0);
+  const Vector target = stack.target(s1);
+  EXPECT_NEAR(target[0], 1.1 * (s1.segment<3>(3) - s1.segment<3>(0)).norm(), 1e-15);
+  EXPECT_NEAR(stack.value(s1).segment<4>(1).norm(), 0.0, 1e-15);  // s1 is on its own line
+  EXPECT_GT(stack.value(s0).segment<4>(1).norm(), 1e-3);          // s0 is not (measured 2e-2)
 }
 
 TEST(FeatureStack, NoTargetMarkersWithoutMultiPoint) {
@@ -185,7 +199,8 @@ class NanFeature : public FeatureDescriptor {
     return Vector::Constant(1, std::numeric_limits<double>::quiet_NaN());
   }
   Matrix jacobian(const Vector& s) const override { return Matrix::Zero(1, s.size()); }
-  Vector target(const Vector&) const override { return Vector::Zero(1); }
+  void setReference(const Vector&) override {}
+  Vector target() const override { return Vector::Zero(1); }
   Vector weights() const override { return Vector::Ones(1); }
 };
 

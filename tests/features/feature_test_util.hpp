@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "softafford/config_error.hpp"
+#include "softafford/feature_descriptor.hpp"
 #include "softafford/parameter_schema.hpp"
 #include "softafford/plugin_context.hpp"
 #include "softafford/value.hpp"
@@ -39,6 +40,12 @@ inline PluginContext contextFor(const std::string& plugin) {
   PluginContext context;
   context.plugin_name = plugin;
   return context;
+}
+
+/// kappa* of `feature` for the reference markers s0: setReference(s0), then target().
+inline Vector targetAt(FeatureDescriptor& feature, const Vector& s0) {
+  feature.setReference(s0);
+  return feature.target();
 }
 
 /// Random marker vector: e markers in a 0.1 m box, d coordinates each.

@@ -71,10 +71,10 @@ TEST(MultiPoint, OffsetTargetOfTheLiverControlPoint) {
       {{"markers", Value::integers({1})}, {"offsets", Value::reals({-0.04, 0.06, 0.01})}}, 3, 2);
   Vector s0(6);
   s0 << 0.0, 0.0, 0.0, 0.1, 0.2, 0.05;
-  EXPECT_TRUE(f.target(s0).isApprox(Vector3(0.06, 0.26, 0.06), 1e-15));
+  EXPECT_TRUE(targetAt(f, s0).isApprox(Vector3(0.06, 0.26, 0.06), 1e-15));
   Vector positions = s0;
   std::vector<bool> used;
-  ASSERT_TRUE(f.targetMarkerPositions(s0, positions, used));
+  ASSERT_TRUE(f.targetMarkerPositions(positions, used));
   EXPECT_EQ(used, (std::vector<bool>{false, true}));
   EXPECT_EQ(positions.head<3>(), s0.head<3>());  // untouched
   EXPECT_TRUE(positions.tail<3>().isApprox(Vector3(0.06, 0.26, 0.06), 1e-15));
@@ -84,11 +84,11 @@ TEST(MultiPoint, AbsoluteAndPerMarkerOffsetTargets) {
   Vector s0(4);
   s0 << 0.01, 0.02, 0.03, 0.04;
   auto absolute = makeMultiPoint({{"targets", Value::reals({1, 2, 3, 4})}}, 2, 2);
-  EXPECT_EQ(absolute.target(s0), Eigen::Vector4d(1, 2, 3, 4));
+  EXPECT_EQ(targetAt(absolute, s0), Eigen::Vector4d(1, 2, 3, 4));
   auto per_marker = makeMultiPoint({{"offsets", Value::reals({1, 2, 3, 4})}}, 2, 2);
-  EXPECT_TRUE(per_marker.target(s0).isApprox(Eigen::Vector4d(1.01, 2.02, 3.03, 4.04), 1e-15));
+  EXPECT_TRUE(targetAt(per_marker, s0).isApprox(Eigen::Vector4d(1.01, 2.02, 3.03, 4.04), 1e-15));
   auto hold = makeMultiPoint({}, 2, 2);
-  EXPECT_EQ(hold.target(s0), s0);
+  EXPECT_EQ(targetAt(hold, s0), s0);
 }
 
 TEST(MultiPoint, TargetsFromCsvFile) {
@@ -100,7 +100,7 @@ TEST(MultiPoint, TargetsFromCsvFile) {
                                      "0,-1e-2,2.5e-2,0\n");
   auto f = makeMultiPoint(
       {{"markers", Value::integers({0, 3})}, {"target_file", Value::string(path)}}, 3, 4);
-  const Vector t = f.target(Vector::Zero(12));
+  const Vector t = targetAt(f, Vector::Zero(12));
   EXPECT_EQ(t, (Vector(6) << -0.01, 0.025, 0.0, 0.1, 0.2, 0.3).finished());
 }
 
@@ -109,7 +109,7 @@ TEST(MultiPoint, RelativeCsvPathIsResolvedAgainstTheConfigFolder) {
   auto f = makeMultiPoint({{"markers", Value::integers({0})},
                            {"target_file", Value::string("softafford_features_targets_rel.csv")}},
                           2, 1, 0, ::testing::TempDir());
-  EXPECT_EQ(f.target(Vector::Zero(2)), Vector2(1, 2));
+  EXPECT_EQ(targetAt(f, Vector::Zero(2)), Vector2(1, 2));
 }
 
 struct CsvCase {

@@ -14,6 +14,8 @@ target_link_libraries(softafford_plugin_test_model PRIVATE softafford_test_suppo
 # Broken plugins, each alone in its own folder.
 softafford_add_plugin(badabi SOURCES bad_plugins/badabi.cpp OUTPUT_DIRECTORY "${BAD_PLUGIN_DIR}/abi" NO_INSTALL)
 target_compile_definitions(softafford_plugin_badabi PRIVATE SOFTAFFORD_ABI_VERSION_OVERRIDE=999)
+softafford_add_plugin(oldabi SOURCES bad_plugins/oldabi.cpp OUTPUT_DIRECTORY "${BAD_PLUGIN_DIR}/oldabi" NO_INSTALL)
+target_compile_definitions(softafford_plugin_oldabi PRIVATE SOFTAFFORD_ABI_VERSION_OVERRIDE=2)
 softafford_add_plugin(noentry SOURCES bad_plugins/noentry.cpp OUTPUT_DIRECTORY "${BAD_PLUGIN_DIR}/noentry" NO_INSTALL)
 softafford_add_plugin(wrongname SOURCES bad_plugins/wrongname.cpp OUTPUT_DIRECTORY "${BAD_PLUGIN_DIR}/wrongname" NO_INSTALL)
 add_library(softafford_test_entry_provider SHARED bad_plugins/provider.cpp)
@@ -40,7 +42,7 @@ foreach(src ${runtime_tests})
   add_executable(${name} ${src} cli_runner.cpp)
   target_link_libraries(${name} PRIVATE softafford_core GTest::gtest_main yaml-cpp)
   target_compile_definitions(${name} PRIVATE ${runtime_test_defs})
-  add_dependencies(${name} softafford ${test_plugin_targets} softafford_plugin_badabi softafford_plugin_noentry
+  add_dependencies(${name} softafford ${test_plugin_targets} softafford_plugin_badabi softafford_plugin_oldabi softafford_plugin_noentry
                    softafford_plugin_wrongname softafford_plugin_borrowed)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -96,9 +96,15 @@ Matrix PolygonAreaFeature::jacobian(const Vector& s) const {
   return J;
 }
 
-Vector PolygonAreaFeature::target(const Vector& s0) const {
+void PolygonAreaFeature::setReference(const Vector& s0) {
+  initial_area_ = value(s0)[0];  // value() checks s0
+}
+
+Vector PolygonAreaFeature::target() const {
   if (params_.has("target")) return Vector::Constant(1, params_.getReal("target"));
-  return params_.getReal("target_factor") * value(s0);
+  if (!initial_area_)
+    throw softafford::RuntimeFault(name_ + ": target() needs setReference(s0) first");
+  return Vector::Constant(1, params_.getReal("target_factor") * *initial_area_);
 }
 
 }  // namespace example

@@ -6,10 +6,11 @@
 //   3D: the length of the vector area V = 1/2 sum_i s_i x s_{i+1} (the area of a planar
 //       polygon, of its projection onto its best plane otherwise); its derivative is undefined
 //       at V = 0, so jacobian() throws RuntimeFault there.
-// Target: `target` (m^2), else target_factor times the initial area.
+// Target: `target` (m^2), else target_factor times the initial area (at setReference).
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,9 @@ class PolygonAreaFeature : public softafford::FeatureDescriptor {
   std::vector<std::string> componentNames() const override { return {"area"}; }
   softafford::Vector value(const softafford::Vector& s) const override;
   softafford::Matrix jacobian(const softafford::Vector& s) const override;
-  softafford::Vector target(const softafford::Vector& s0) const override;
+  /// Keeps the initial area, for target_factor.
+  void setReference(const softafford::Vector& s0) override;
+  softafford::Vector target() const override;
   softafford::Vector weights() const override { return weights_; }
 
  private:
@@ -43,6 +46,7 @@ class PolygonAreaFeature : public softafford::FeatureDescriptor {
   int dimension_ = 0, marker_count_ = 0;
   std::vector<int> polygon_;  // pipeline-marker positions, in polygon order
   softafford::Vector weights_;
+  std::optional<double> initial_area_;  // m^2, from setReference()
 };
 
 }  // namespace example

@@ -35,7 +35,8 @@ TEST(PolygonArea, UnitSquare) {
   s << 0, 0, 1, 0, 1, 1, 0, 1;  // counter-clockwise
   auto f = square(2);
   EXPECT_NEAR(f.value(s)[0], 1.0, 1e-15);
-  EXPECT_NEAR(f.target(s)[0], 1.2, 1e-15);
+  f.setReference(s);
+  EXPECT_NEAR(f.target()[0], 1.2, 1e-15);
   Vector s3(12);
   s3 << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
   EXPECT_NEAR(square(3).value(s3)[0], 1.0, 1e-15);

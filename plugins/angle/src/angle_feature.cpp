@@ -107,6 +107,7 @@ void AngleFeature::configure(int dimension, int marker_count) {
   end_b_ = markers[2];
   weights_ =
       expandFeatureWeights(params_, "weights", 1, size(), params_.getReal("length_weight"), name_);
+  reference_.resize(0);
 }
 
 std::vector<std::string> AngleFeature::componentNames() const {
@@ -211,8 +212,18 @@ Matrix AngleFeature::jacobian(const Vector& s) const {
   return J;
 }
 
-Vector AngleFeature::target(const Vector& s0) const {
-  const Vector initial = value(s0);
+void AngleFeature::setReference(const Vector& s0) {
+  requireConfigured();
+  checkMarkerVector(s0, dimension_, marker_count_, name_);
+  reference_ = s0;
+}
+
+Vector AngleFeature::target() const {
+  if (reference_.size() == 0)
+    throw RuntimeFault(name_ +
+                       ": the target needs the initial marker positions; call "
+                       "setReference(s0) first (FeatureStack::target(s0) does)");
+  const Vector initial = value(reference_);
   Vector kappa_target = initial;
   if (params_.has("target")) {
     kappa_target[0] = params_.getReal("target");

@@ -8,7 +8,8 @@
 // With `keep_lengths`, components 1 and 2 are the leg lengths |a|, |b| (m) with targets their
 // initial values and weight `length_weight` (setup.md: 1e3), the second sum of eq. 31.
 //
-// Component 0's target: `target` (in the form's unit), else the initial value + `target_offset`.
+// Component 0's target: `target` (in the form's unit), else the initial value (at the
+// reference of setReference) + `target_offset`.
 // Weights: `weights` with one entry applies to component 0 and the lengths get
 // `length_weight`; with o entries it gives every component.
 //
@@ -44,8 +45,9 @@ class AngleFeature : public FeatureDescriptor {
   int size() const override { return keep_lengths_ ? 3 : 1; }
   std::vector<std::string> componentNames() const override;
   Vector value(const Vector& s) const override;
+  void setReference(const Vector& s0) override;
   Matrix jacobian(const Vector& s) const override;
-  Vector target(const Vector& s0) const override;
+  Vector target() const override;
   Vector weights() const override { return weights_; }
 
   Form form() const { return form_; }
@@ -68,6 +70,7 @@ class AngleFeature : public FeatureDescriptor {
   int dimension_ = 0, marker_count_ = 0;
   int vertex_ = 0, end_a_ = 1, end_b_ = 2;  // pipeline-marker positions of s1, s2, s3
   Vector weights_;
+  Vector reference_;  // s0 of setReference() (d*e, m); empty before
 };
 
 }  // namespace softafford::angle

@@ -83,7 +83,7 @@ void DistanceFeature::configure(int dimension, int marker_count) {
   second_ = markers[1];
   weights_ =
       expandFeatureWeights(params_, "weights", 1, size(), params_.getReal("line_weight"), name_);
-  line_ready_ = false;
+  initial_distance_ = -1.0;
 }
 
 std::vector<std::string> DistanceFeature::componentNames() const {
@@ -105,18 +105,36 @@ void DistanceFeature::requireConfigured() const {
   if (dimension_ == 0) throw RuntimeFault(name_ + ": used before configure()");
 }
 
-void DistanceFeature::requireLine() const {
-  if (line_deviation_ && !line_ready_) {
-    throw RuntimeFault(name_ +
-                       ": line_deviation needs the line through the initial marker positions; "
-                       "call target(s0) before value()/jacobian()");
+void DistanceFeature::setReference(const Vector& s0) {
+  requireConfigured();
+  checkMarkerVector(s0, dimension_, marker_count_, name_);
+  const Vector a0 =
+      markerPosition(s0, dimension_, second_) - markerPosition(s0, dimension_, first_);
+  initial_distance_ = a0.norm();
+  if (line_deviation_ && initial_distance_ >= kCoincident) {
+    line_origin_ = markerPosition(s0, dimension_, first_);
+    line_normals_ = normalBasis(a0 / initial_distance_);
+  }
+}
+
+void DistanceFeature::requireReference(const char* what) const {
+  if (initial_distance_ < 0.0) {
+    throw RuntimeFault(name_ + ": " + what +
+                       " needs the initial marker positions; call setReference(s0) first "
+                       "(FeatureStack::target(s0) does)");
+  }
+  if (initial_distance_ < kCoincident) {
+    throw RuntimeFault(name_ + ": markers " + std::to_string(first_) + " and " +
+                       std::to_string(second_) + " coincide in the initial state (distance " +
+                       std::to_string(initial_distance_) +
+                       " m); no distance target or line can be built");
   }
 }
 
 Vector DistanceFeature::value(const Vector& s) const {
   requireConfigured();
   checkMarkerVector(s, dimension_, marker_count_, name_);
-  requireLine();
+  if (line_deviation_) requireReference("line_deviation");
   Vector kappa(size());
   kappa[0] =
       (markerPosition(s, dimension_, second_) - markerPosition(s, dimension_, first_)).norm();
@@ -133,7 +151,7 @@ Vector DistanceFeature::value(const Vector& s) const {
 Matrix DistanceFeature::jacobian(const Vector& s) const {
   requireConfigured();
   checkMarkerVector(s, dimension_, marker_count_, name_);
-  requireLine();
+  if (line_deviation_) requireReference("line_deviation");
   const int d = dimension_;
   const Vector a = markerPosition(s, d, second_) - markerPosition(s, d, first_);
   const double length = a.norm();
@@ -154,25 +172,12 @@ Matrix DistanceFeature::jacobian(const Vector& s) const {
   return J;
 }
 
-Vector DistanceFeature::target(const Vector& s0) const {
+Vector DistanceFeature::target() const {
   requireConfigured();
-  checkMarkerVector(s0, dimension_, marker_count_, name_);
-  const Vector a0 =
-      markerPosition(s0, dimension_, second_) - markerPosition(s0, dimension_, first_);
-  const double initial = a0.norm();
-  if (initial < kCoincident) {
-    throw RuntimeFault(name_ + ": markers " + std::to_string(first_) + " and " +
-                       std::to_string(second_) + " coincide in the initial state (distance " +
-                       std::to_string(initial) + " m); no distance target or line can be built");
-  }
+  requireReference("the target");
   Vector kappa_target = Vector::Zero(size());
   kappa_target[0] = params_.has("target") ? params_.getReal("target")
-                                          : params_.getReal("target_factor") * initial;
-  if (line_deviation_) {
-    line_origin_ = markerPosition(s0, dimension_, first_);
-    line_normals_ = normalBasis(a0 / initial);
-    line_ready_ = true;
-  }
+                                          : params_.getReal("target_factor") * initial_distance_;
   return kappa_target;
 }
 

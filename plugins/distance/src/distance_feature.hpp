@@ -13,7 +13,8 @@
 // plane are linear in s (smooth everywhere) and their squares sum to the squared distance, so
 // with weight w the loss w/2 (u^2 + v^2) equals w/2 dist^2 -- the term of eq. 33 -- without the
 // kink. In 2D the signed distance is linear too. The line (origin: marker 1 at s0, direction
-// s2(0) - s1(0)) is latched by target(s0); value() and jacobian() with line_deviation need it.
+// s2(0) - s1(0)) is derived by setReference(s0); value() and jacobian() with line_deviation
+// need it.
 //
 // Weights: `weights` with one entry applies to the distance; the deviations get
 // `line_weight`. With o entries, `weights` gives every component. The paper's loss
@@ -21,7 +22,8 @@
 // Q = 2 diag(1, w, w): only the ratio of weights matters for the optimum.
 //
 // Degenerate input: coincident markers (|s2 - s1| < 1e-12 m) make jacobian() throw
-// RuntimeFault, and target() when they coincide initially (no line, no meaningful factor).
+// RuntimeFault; coincident reference markers make target() (no meaningful factor) and, with
+// line_deviation, value() and jacobian() (no line) throw RuntimeFault.
 #pragma once
 
 #include <memory>
@@ -48,13 +50,15 @@ class DistanceFeature : public FeatureDescriptor {
   int size() const override { return 1 + (line_deviation_ ? 2 * (dimension_ - 1) : 0); }
   std::vector<std::string> componentNames() const override;
   Vector value(const Vector& s) const override;
+  void setReference(const Vector& s0) override;
   Matrix jacobian(const Vector& s) const override;
-  Vector target(const Vector& s0) const override;
+  Vector target() const override;
   Vector weights() const override { return weights_; }
 
  private:
   void requireConfigured() const;
-  void requireLine() const;
+  /// Throws RuntimeFault without a reference, or when its markers coincide.
+  void requireReference(const char* what) const;
 
   Value params_;
   std::string name_;
@@ -62,11 +66,12 @@ class DistanceFeature : public FeatureDescriptor {
   int dimension_ = 0, marker_count_ = 0;
   int first_ = 0, second_ = 1;  // pipeline-marker positions of s1 and s2
   Vector weights_;
-  // The initial line, latched by target(): origin (d) and a basis of its normal space
-  // (d x (d - 1), orthonormal columns).
-  mutable bool line_ready_ = false;
-  mutable Vector line_origin_;
-  mutable Matrix line_normals_;
+  // From setReference(s0): the initial distance |s2 - s1|(0) (m; negative: no reference yet)
+  // and, with line_deviation and distinct markers, the initial line: origin (d) and a basis
+  // of its normal space (d x (d - 1), orthonormal columns).
+  double initial_distance_ = -1.0;
+  Vector line_origin_;
+  Matrix line_normals_;
 };
 
 }  // namespace softafford::distance

@@ -47,7 +47,7 @@ JacobianTransposeController::JacobianTransposeController(JacobianTransposeOption
     : options_(options) {}
 
 Vector JacobianTransposeController::computeAction(const ControlInput& input) {
-  DeformationModel* model = input.model;
+  ModelQuery* model = input.model;
   if (model == nullptr) throw RuntimeFault("jacobian_transpose: the pipeline gives no model");
   const int d = input.dimension;
   const Vector dL_ds = input.lossGradientMarkers();

@@ -76,6 +76,7 @@ void MultiPointFeature::configure(int dimension, int marker_count) {
         targetsInMarkerOrder(file_rows_, markers_, dimension, params_.getString("target_file"),
                              params_.at("target_file"), name_);
   }
+  reference_.resize(0);
 }
 
 std::vector<std::string> MultiPointFeature::componentNames() const {
@@ -113,8 +114,18 @@ Matrix MultiPointFeature::jacobian(const Vector& s) const {
   return J;
 }
 
-Vector MultiPointFeature::target(const Vector& s0) const {
-  const Vector initial = value(s0);
+void MultiPointFeature::setReference(const Vector& s0) {
+  requireConfigured();
+  checkMarkerVector(s0, dimension_, marker_count_, name_);
+  reference_ = s0;
+}
+
+Vector MultiPointFeature::target() const {
+  if (reference_.size() == 0)
+    throw RuntimeFault(name_ +
+                       ": the target needs the initial marker positions; call "
+                       "setReference(s0) first (FeatureStack::target(s0) does)");
+  const Vector initial = value(reference_);
   if (params_.has("targets")) return params_.getVector("targets");
   if (params_.has("target_file")) return file_targets_;
   if (params_.has("offsets")) {
@@ -125,10 +136,9 @@ Vector MultiPointFeature::target(const Vector& s0) const {
   return initial;
 }
 
-bool MultiPointFeature::targetMarkerPositions(const Vector& s0, Vector& positions,
-                                              std::vector<bool>& used) const {
-  const Vector kappa_target = target(s0);
-  if (positions.size() != s0.size()) positions = s0;
+bool MultiPointFeature::targetMarkerPositions(Vector& positions, std::vector<bool>& used) const {
+  const Vector kappa_target = target();
+  if (positions.size() != reference_.size()) positions = reference_;
   used.assign(static_cast<std::size_t>(marker_count_), false);
   for (std::size_t i = 0; i < markers_.size(); ++i) {
     positions.segment(dimension_ * markers_[i], dimension_) =

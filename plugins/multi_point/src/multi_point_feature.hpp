@@ -4,7 +4,7 @@
 // Components: d per marker, in the order of `markers` ("m<i>_x", "m<i>_y"(, "m<i>_z")), m.
 // dkappa/ds is a constant selection matrix.
 //
-// Targets (at most one of these; none: hold the initial positions):
+// Targets (at most one of these; none: hold the initial positions, those of setReference):
 //   targets:     absolute positions, d*k values in the order of `markers`, m
 //   offsets:     displacements from the initial positions: d values (the same for every
 //                marker) or d*k, m
@@ -37,11 +37,11 @@ class MultiPointFeature : public FeatureDescriptor {
   int size() const override { return dimension_ * static_cast<int>(markers_.size()); }
   std::vector<std::string> componentNames() const override;
   Vector value(const Vector& s) const override;
+  void setReference(const Vector& s0) override;
   Matrix jacobian(const Vector& s) const override;
-  Vector target(const Vector& s0) const override;
+  Vector target() const override;
   Vector weights() const override { return weights_; }
-  bool targetMarkerPositions(const Vector& s0, Vector& positions,
-                             std::vector<bool>& used) const override;
+  bool targetMarkerPositions(Vector& positions, std::vector<bool>& used) const override;
 
   /// Pipeline-marker positions used, in component order (valid after configure()).
   const std::vector<int>& markers() const { return markers_; }
@@ -56,6 +56,7 @@ class MultiPointFeature : public FeatureDescriptor {
   std::vector<int> markers_;
   Vector weights_;
   Vector file_targets_;  // target_file resolved to the order of markers_ (configure())
+  Vector reference_;     // s0 of setReference() (d*e, m); empty before
 };
 
 }  // namespace softafford::multi_point

@@ -22,9 +22,7 @@ std::shared_ptr<DeformationModel> createDeformationModel(PluginFactory* factory,
   if (factory == nullptr)
     throw section.error("no plugin factory to create the world's model (run through the core)",
                         plugin_name);
-  std::shared_ptr<void> raw = factory->createRaw(section, PluginKind::DeformationModel);
-  if (!raw) throw section.error("the plugin factory returned no model", plugin_name);
-  return std::static_pointer_cast<DeformationModel>(raw);
+  return factory->create<DeformationModel>(section);
 }
 
 SimTissueOptions simTissueOptions(const Value& params, const PluginContext& context) {

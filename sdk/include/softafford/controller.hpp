@@ -2,9 +2,12 @@
 //
 // Model-free controllers (requiresModel() == false) get no model: ControlInput::model is
 // null, and they must work from markers, features and their own memory alone. Model-based
-// controllers get the pipeline's DeformationModel, already stepped with every action that
-// was applied, so its state mirrors the commanded motion; they may query its Jacobians,
-// strains and VJPs, but must not step it.
+// controllers get the pipeline's deformation model as a ModelQuery (model_query.hpp), already
+// stepped by the core with every action that was applied, so its state mirrors the commanded
+// motion. Through it they read the state, contacts and markers (markerMatrix() = Phi) and ask
+// for Jacobians, VJPs and strains; the type has no step(), solveStatic(), reset(), setState()
+// or setContacts(), so `input.model->step(a)` does not compile (a stepped model would drift
+// from the plant). Do not cast it back to a DeformationModel.
 //
 // The core's safety filter clamps and checks whatever a controller returns; controllers
 // should still honour `limits` themselves (an MPC constrains on them).
@@ -14,12 +17,11 @@
 #include <string>
 #include <vector>
 
+#include "softafford/model_query.hpp"
 #include "softafford/strain.hpp"
 #include "softafford/types.hpp"
 
 namespace softafford {
-
-class DeformationModel;
 
 struct ControlLimits {
   double max_action_norm = 0.0;       ///< per contact per step, m (Euclidean norm)
@@ -47,7 +49,8 @@ struct ControlInput {
   Vector previous_action;          ///< the action applied in the last step (d*l, m)
   ControlLimits limits;
 
-  DeformationModel* model = nullptr;  ///< null for model-free controllers or no model
+  /// The pipeline's model, query-only (see above); null for model-free controllers.
+  ModelQuery* model = nullptr;
 
   /// dL/ds = (kappa - kappa*)^T Q dkappa/ds, as a column vector (d*e).
   Vector lossGradientMarkers() const;

@@ -67,42 +67,18 @@ struct PluginDescriptor {
 };
 
 namespace detail {
-template <class Interface>
-constexpr PluginKind kindOf();
-template <>
-constexpr PluginKind kindOf<DeformationModel>() {
-  return PluginKind::DeformationModel;
-}
-template <>
-constexpr PluginKind kindOf<FeatureDescriptor>() {
-  return PluginKind::FeatureDescriptor;
-}
-template <>
-constexpr PluginKind kindOf<AffordanceMetric>() {
-  return PluginKind::AffordanceMetric;
-}
-template <>
-constexpr PluginKind kindOf<Controller>() {
-  return PluginKind::Controller;
-}
-template <>
-constexpr PluginKind kindOf<SensorSource>() {
-  return PluginKind::SensorSource;
-}
-template <>
-constexpr PluginKind kindOf<Actuator>() {
-  return PluginKind::Actuator;
-}
-template <>
-constexpr PluginKind kindOf<SimulatedWorld>() {
-  return PluginKind::SimulatedWorld;
-}
-
 inline void copyMessage(PluginError* error, const char* text) {
   std::snprintf(error->message, sizeof(error->message), "%s", text);
 }
 
-template <class Interface, class Class>
+/// The descriptor's schema callback for a schema function SchemaFn (the schema is built once).
+template <auto SchemaFn>
+const ParameterSchema* schemaOf() {
+  static const std::shared_ptr<const ParameterSchema> kept = SchemaFn();
+  return kept.get();
+}
+
+template <PluginInterface Interface, class Class>
 void* createInstance(const Value* params, const PluginContext* context, PluginError* error) {
   static_assert(std::is_base_of_v<Interface, Class>, "plugin class must implement Interface");
   try {
@@ -123,7 +99,7 @@ void* createInstance(const Value* params, const PluginContext* context, PluginEr
   return nullptr;
 }
 
-template <class Interface>
+template <PluginInterface Interface>
 void destroyInstance(void* instance) {
   delete static_cast<Interface*>(instance);
 }
@@ -138,26 +114,22 @@ void destroyInstance(void* instance) {
 
 /// Defines the plugin library's entry point. INTERFACE is the SDK interface class, CLASS the
 /// implementation, NAME the YAML name, VERSION the plugin's version string, DOC one line,
-/// SCHEMA_FN a function returning std::shared_ptr<const softafford::ParameterSchema>.
-#define SOFTAFFORD_PLUGIN(INTERFACE, CLASS, NAME, VERSION, DOC, SCHEMA_FN)                  \
-  namespace {                                                                               \
-  const ::softafford::ParameterSchema* softaffordPluginSchema() {                           \
-    static const std::shared_ptr<const ::softafford::ParameterSchema> schema = SCHEMA_FN(); \
-    return schema.get();                                                                    \
-  }                                                                                         \
-  }                                                                                         \
-  SOFTAFFORD_EXPORT const ::softafford::PluginDescriptor* softafford_plugin_v1() {          \
-    static const ::softafford::PluginDescriptor descriptor{                                 \
-        SOFTAFFORD_ABI_VERSION,                                                             \
-        static_cast<std::uint32_t>(sizeof(::softafford::PluginDescriptor)),                 \
-        SOFTAFFORD_SDK_VERSION_STRING,                                                      \
-        SOFTAFFORD_TOOLCHAIN_TAG,                                                           \
-        NAME,                                                                               \
-        VERSION,                                                                            \
-        DOC,                                                                                \
-        static_cast<int>(::softafford::detail::kindOf<INTERFACE>()),                        \
-        &softaffordPluginSchema,                                                            \
-        &::softafford::detail::createInstance<INTERFACE, CLASS>,                            \
-        &::softafford::detail::destroyInstance<INTERFACE>};                                 \
-    return &descriptor;                                                                     \
+/// SCHEMA_FN a function returning std::shared_ptr<const softafford::ParameterSchema>, by any
+/// name (`schema` too), qualified or not. INTERFACE must be a kind's interface (a row of
+/// plugin_kind.hpp's table): another class is a compile error.
+#define SOFTAFFORD_PLUGIN(INTERFACE, CLASS, NAME, VERSION, DOC, SCHEMA_FN)         \
+  SOFTAFFORD_EXPORT const ::softafford::PluginDescriptor* softafford_plugin_v1() { \
+    static const ::softafford::PluginDescriptor softafford_descriptor{             \
+        SOFTAFFORD_ABI_VERSION,                                                    \
+        static_cast<std::uint32_t>(sizeof(::softafford::PluginDescriptor)),        \
+        SOFTAFFORD_SDK_VERSION_STRING,                                             \
+        SOFTAFFORD_TOOLCHAIN_TAG,                                                  \
+        NAME,                                                                      \
+        VERSION,                                                                   \
+        DOC,                                                                       \
+        static_cast<int>(::softafford::pluginKindOf<INTERFACE>),                   \
+        &::softafford::detail::schemaOf<&SCHEMA_FN>,                               \
+        &::softafford::detail::createInstance<INTERFACE, CLASS>,                   \
+        &::softafford::detail::destroyInstance<INTERFACE>};                        \
+    return &softafford_descriptor;                                                 \
   }

@@ -11,22 +11,27 @@
 
 namespace softafford {
 
-class DeformationModel;
-class FeatureDescriptor;
-class AffordanceMetric;
-class Controller;
-class SensorSource;
-class Actuator;
-class SimulatedWorld;
-
 /// Creates plugins from validated sections {plugin: NAME, ...}; lets a plugin own others
 /// (a simulated world owns its own DeformationModel). Implemented by the core.
 class PluginFactory {
  public:
   virtual ~PluginFactory() = default;
-  /// Returns an object of interface `kind`, as void* typed by the helper below. The
-  /// returned shared_ptr keeps the plugin's library loaded. Throws ConfigError.
-  virtual std::shared_ptr<void> createRaw(const Value& section, PluginKind kind) = 0;
+  /// The plugin of `section` as its interface, e.g. `factory->create<DeformationModel>(s)`.
+  /// Never null; the object keeps the plugin's library loaded. Throws ConfigError (the
+  /// section names a plugin of another kind, a plugin that cannot be loaded, or its factory
+  /// rejects the parameters) or RuntimeFault.
+  template <PluginInterface Interface>
+  std::shared_ptr<Interface> create(const Value& section) {
+    return createPlugin(section, PluginKindTag<Interface>{});
+  }
+
+ protected:
+  /// One typed factory per kind of plugin_kind.hpp's table; called through create().
+#define SOFTAFFORD_DETAIL_FACTORY_METHOD(INTERFACE, ID, NAME)           \
+  virtual std::shared_ptr<INTERFACE> createPlugin(const Value& section, \
+                                                  PluginKindTag<INTERFACE>) = 0;
+  SOFTAFFORD_PLUGIN_KINDS(SOFTAFFORD_DETAIL_FACTORY_METHOD)
+#undef SOFTAFFORD_DETAIL_FACTORY_METHOD
 };
 
 /// Run-wide facts given to every factory.

@@ -13,7 +13,9 @@
 #ifdef SOFTAFFORD_ABI_VERSION_OVERRIDE
 #define SOFTAFFORD_ABI_VERSION SOFTAFFORD_ABI_VERSION_OVERRIDE
 #else
-#define SOFTAFFORD_ABI_VERSION 2
+// 3: ControlInput::model is a ModelQuery*; FeatureDescriptor::setReference() and target();
+//    PluginFactory::create<Interface>() (one typed virtual per kind).
+#define SOFTAFFORD_ABI_VERSION 3
 #endif
 
 #define SOFTAFFORD_STRINGIFY_DETAIL(x) #x

@@ -17,7 +17,8 @@ class MinimalFeature final : public FeatureDescriptor {
   std::vector<std::string> componentNames() const override { return {"zero"}; }
   Vector value(const Vector&) const override { return Vector::Zero(1); }
   Matrix jacobian(const Vector& s) const override { return Matrix::Zero(1, s.size()); }
-  Vector target(const Vector&) const override { return Vector::Zero(1); }
+  void setReference(const Vector&) override {}
+  Vector target() const override { return Vector::Zero(1); }
   Vector weights() const override { return Vector::Ones(1); }
 };
 

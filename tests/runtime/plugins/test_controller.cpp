@@ -57,6 +57,9 @@ class GradientController final : public Controller {
 }  // namespace
 }  // namespace softafford::testing_plugins
 
+// The schema function is passed as plain `schema` on purpose: SOFTAFFORD_PLUGIN once declared
+// a local of that name, so `schema` failed to compile with an obscure error. The CLI test
+// `Cli.PluginsListsKindsAndRefusesBrokenOnesClearly` reads this schema back (`gain`).
+using softafford::testing_plugins::schema;
 SOFTAFFORD_PLUGIN(softafford::Controller, softafford::testing_plugins::GradientController,
-                  "test_controller", "0.1.0", "test only: gradient descent on the loss",
-                  softafford::testing_plugins::schema)
+                  "test_controller", "0.1.0", "test only: gradient descent on the loss", schema)

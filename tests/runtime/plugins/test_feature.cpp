@@ -37,18 +37,18 @@ class PointsFeature final : public FeatureDescriptor {
   }
   Vector value(const Vector& s) const override { return s; }
   Matrix jacobian(const Vector& s) const override { return Matrix::Identity(s.size(), s.size()); }
-  Vector target(const Vector& s0) const override { return s0 + offset_.replicate(e_, 1); }
+  void setReference(const Vector& s0) override { reference_ = s0; }
+  Vector target() const override { return reference_ + offset_.replicate(e_, 1); }
   Vector weights() const override { return Vector::Ones(d_ * e_); }
-  bool targetMarkerPositions(const Vector& s0, Vector& positions,
-                             std::vector<bool>& used) const override {
-    positions = target(s0);
+  bool targetMarkerPositions(Vector& positions, std::vector<bool>& used) const override {
+    positions = target();
     used.assign(e_, true);
     return true;
   }
 
  private:
   Value params_;
-  Vector offset_;
+  Vector offset_, reference_;
   int expect_, d_ = 2, e_ = 0;
 };
 
