@@ -98,8 +98,14 @@ Matrix PolygonAreaFeature::jacobian(const Vector& s) const {
   return J;
 }
 
-Vector PolygonAreaFeature::target(const Vector& s0) const {
-  return Vector::Constant(1, softafford::featureTarget(params_, value(s0)[0]));
+void PolygonAreaFeature::setReference(const Vector& s0) {
+  initial_area_ = value(s0)[0];  // value() checks s0
+}
+
+Vector PolygonAreaFeature::target() const {
+  if (!params_.has("target") && !initial_area_)
+    throw softafford::RuntimeFault(name_ + ": target() needs setReference(s0) first");
+  return Vector::Constant(1, softafford::featureTarget(params_, initial_area_.value_or(0.0)));
 }
 
 }  // namespace example
