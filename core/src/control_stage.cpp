@@ -3,10 +3,11 @@
 namespace softafford::core {
 
 ControlStage::ControlStage(Controller& controller, DeformationModel* model,
-                           const ControlLimits& limits, double dt, int dimension, int contacts,
-                           int markers)
+                           const FeatureFunction& features, const ControlLimits& limits, double dt,
+                           int dimension, int contacts, int markers)
     : controller_(controller),
       model_(model),
+      features_(features),
       limits_(limits),
       dt_(dt),
       dimension_(dimension),
@@ -33,6 +34,7 @@ Vector ControlStage::compute(const ControlObservation& observed) {
   input.previous_action = previous_action_;
   input.limits = limits_;
   input.model = controller_.requiresModel() ? model_ : nullptr;
+  input.features = &features_;
   return controller_.computeAction(input);
 }
 

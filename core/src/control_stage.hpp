@@ -26,9 +26,10 @@ struct ControlObservation {
 class ControlStage {
  public:
   /// Resets the controller for `dimension`, `contacts` and `markers`. `model` (may be null)
-  /// is given to the controller only if it requiresModel(). Owns neither.
-  ControlStage(Controller& controller, DeformationModel* model, const ControlLimits& limits,
-               double dt, int dimension, int contacts, int markers);
+  /// is given to the controller only if it requiresModel(); `features` always
+  /// (ControlInput::features). Owns none of them.
+  ControlStage(Controller& controller, DeformationModel* model, const FeatureFunction& features,
+               const ControlLimits& limits, double dt, int dimension, int contacts, int markers);
   /// The controller's action (d*l, m), unfiltered. The controller's RuntimeFault passes.
   Vector compute(const ControlObservation& observed);
   /// The action the actuators took: the next step's ControlInput::previous_action.
@@ -39,6 +40,7 @@ class ControlStage {
  private:
   Controller& controller_;
   DeformationModel* model_;
+  const FeatureFunction& features_;
   ControlLimits limits_;
   double dt_;
   int dimension_, contacts_;

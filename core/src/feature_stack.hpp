@@ -16,11 +16,12 @@
 #include <vector>
 
 #include "softafford/feature_descriptor.hpp"
+#include "softafford/feature_function.hpp"
 #include "softafford/types.hpp"
 
 namespace softafford::core {
 
-class FeatureStack {
+class FeatureStack final : public FeatureFunction {
  public:
   /// Appends a configured feature; `name` (usually its plugin name) labels its components.
   /// Throws RuntimeFault if its componentNames() or weights() do not have size() entries or a
@@ -35,14 +36,14 @@ class FeatureStack {
   int offset(int i) const { return entries_.at(i).offset; }
 
   /// Total number of components o.
-  int size() const { return size_; }
+  int size() const override { return size_; }
   /// "f<i>_<name>.<component>" for every component, e.g. "f0_distance.distance".
   std::vector<std::string> componentNames() const;
 
   /// kappa (o) from the marker positions s (d*e).
-  Vector value(const Vector& s) const;
+  Vector value(const Vector& s) const override;
   /// dkappa/ds, o x (d*e).
-  Matrix jacobian(const Vector& s) const;
+  Matrix jacobian(const Vector& s) const override;
   /// Gives every feature the reference marker positions s0 (d*e, m), the markers the run
   /// starts from (FeatureDescriptor::setReference). Call it before value() and jacobian():
   /// some features measure from the reference (distance with line_deviation). target(s0)

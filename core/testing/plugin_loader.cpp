@@ -124,25 +124,14 @@ Value PluginLoader::section(const std::string& yaml, PluginKind kind, const std:
   return section;
 }
 
-std::shared_ptr<void> PluginLoader::createRaw(const std::string& yaml, PluginKind kind,
-                                              const std::string& key_path) {
-  return impl_->registry.createRaw(section(yaml, kind, key_path), kind);
-}
-
-// One instantiation per interface: the only place that maps an interface to its kind.
-#define SOFTAFFORD_TESTING_CREATE(INTERFACE, KIND)                                          \
-  template <>                                                                               \
-  std::shared_ptr<INTERFACE> PluginLoader::create<INTERFACE>(const std::string& yaml,       \
-                                                             const std::string& key_path) { \
-    return std::static_pointer_cast<INTERFACE>(createRaw(yaml, KIND, key_path));            \
+// One instantiation per kind (SOFTAFFORD_PLUGIN_KINDS), each typed by the registry.
+#define SOFTAFFORD_TESTING_CREATE(INTERFACE, ID, NAME)                                          \
+  template <>                                                                                   \
+  std::shared_ptr<INTERFACE> PluginLoader::create<INTERFACE>(const std::string& yaml,           \
+                                                             const std::string& key_path) {     \
+    return impl_->registry.create<INTERFACE>(section(yaml, pluginKindOf<INTERFACE>, key_path)); \
   }
-SOFTAFFORD_TESTING_CREATE(DeformationModel, PluginKind::DeformationModel)
-SOFTAFFORD_TESTING_CREATE(FeatureDescriptor, PluginKind::FeatureDescriptor)
-SOFTAFFORD_TESTING_CREATE(AffordanceMetric, PluginKind::AffordanceMetric)
-SOFTAFFORD_TESTING_CREATE(Controller, PluginKind::Controller)
-SOFTAFFORD_TESTING_CREATE(SensorSource, PluginKind::SensorSource)
-SOFTAFFORD_TESTING_CREATE(Actuator, PluginKind::Actuator)
-SOFTAFFORD_TESTING_CREATE(SimulatedWorld, PluginKind::SimulatedWorld)
+SOFTAFFORD_PLUGIN_KINDS(SOFTAFFORD_TESTING_CREATE)
 #undef SOFTAFFORD_TESTING_CREATE
 
 }  // namespace softafford::testing

@@ -140,8 +140,9 @@ ControlInput ControlInputBuilder::build() const {
     Index row = 0;
     for (FeatureDescriptor* f : features_) {
       const Index size = f->size();
-      // kappa* first: some features latch a reference from s0 that value() needs.
-      input.kappa_target.segment(row, size) = f->target(s0);
+      // The reference first: some features measure from s0 (distance's line_deviation).
+      f->setReference(s0);
+      input.kappa_target.segment(row, size) = f->target();
       input.kappa.segment(row, size) = f->value(input.markers);
       input.weights.segment(row, size) = f->weights();
       input.dkappa_ds.middleRows(row, size) = f->jacobian(input.markers);

@@ -53,7 +53,8 @@ TEST(ControlStage, FillsTheControlInputFromTheStepAndRemembersTheAppliedAction) 
   RecordingController controller(false);
   ControlLimits limits;
   limits.max_action_norm = 3e-4;
-  ControlStage stage(controller, nullptr, limits, 0.01, 2, 2, 2);
+  const FeatureStack features;
+  ControlStage stage(controller, nullptr, features, limits, 0.01, 2, 2, 2);
   EXPECT_EQ(controller.resets, 1);
   EXPECT_EQ(controller.reset_sizes, (std::vector<int>{2, 2, 2}));
   const Observed o;
@@ -75,6 +76,7 @@ TEST(ControlStage, FillsTheControlInputFromTheStepAndRemembersTheAppliedAction) 
   EXPECT_EQ(in.previous_action, Vector::Zero(4));  // nothing applied yet
   EXPECT_EQ(in.limits.max_action_norm, 3e-4);
   EXPECT_FALSE(controller.saw_model);
+  EXPECT_EQ(in.features, &features);  // the pipeline's features, for predicted markers
 
   action[0] = -7e-5;  // say the safety filter changed it: the applied one is remembered
   stage.applied(action);
@@ -89,10 +91,11 @@ TEST(ControlStage, AModelFreeControllerGetsNoModelEvenWhenThePipelineHasOne) {
   auto* model = reinterpret_cast<DeformationModel*>(std::uintptr_t{0x1000});
   const Observed o;
   RecordingController free_controller(false), based_controller(true);
-  ControlStage model_free(free_controller, model, {}, 0.01, 2, 2, 2);
+  const FeatureStack features;
+  ControlStage model_free(free_controller, model, features, {}, 0.01, 2, 2, 2);
   model_free.compute(o.at(0, 0.0));
   EXPECT_FALSE(free_controller.saw_model);
-  ControlStage model_based(based_controller, model, {}, 0.01, 2, 2, 2);
+  ControlStage model_based(based_controller, model, features, {}, 0.01, 2, 2, 2);
   model_based.compute(o.at(0, 0.0));
   EXPECT_TRUE(based_controller.saw_model);
 }

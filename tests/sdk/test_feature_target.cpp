@@ -8,7 +8,7 @@ namespace softafford {
 namespace {
 
 const FeatureTargetKeys kDistance{"distance", "m", /*positive=*/true, "1.05 stretch"};
-const FeatureTargetKeys kArea{"area", "m^2"};
+const FeatureTargetKeys kArea{"area", "m^2", /*positive=*/false, ""};
 
 struct Validated {
   Value section;
@@ -39,8 +39,7 @@ TEST(FeatureTarget, SchemaNamesTheQuantity) {
 
 TEST(FeatureTarget, FactorOfTheInitialValueOrAbsolute) {
   EXPECT_EQ(featureTarget(validate("{}\n", kDistance).section, 0.1), 0.1);
-  EXPECT_NEAR(featureTarget(validate("target_factor: 1.15\n", kDistance).section, 0.1), 0.115,
-              1e-17);
+  EXPECT_EQ(featureTarget(validate("target_factor: 1.15\n", kDistance).section, 0.1), 1.15 * 0.1);
   EXPECT_EQ(featureTarget(validate("target: 0.2\n", kDistance).section, 0.1), 0.2);
   // A signed quantity (a 2D area) may have a negative target.
   const Validated area = validate("target: -2.0e-3\n", kArea);

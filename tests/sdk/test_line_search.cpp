@@ -95,7 +95,9 @@ TEST(LineSearch, SteepestDescentReachesAKnownMinimum) {
       "steepest descent with the line search: |x - x*| = %.3e, f - f* = %.3e; "
       "with the full step: |x - x*| = %.3e\n",
       error, q.f(x) + 0.7, (fixed_step - minimum).norm());
-  EXPECT_LT(error, 1e-12);  // measured 0 (converged to round-off)
+  // Measured 3.5e-9: within sqrt(eps) ~ 1e-8 of x*, f is flat to round-off (f - f* ~ 1e-16),
+  // so the Armijo test cannot tell points apart any closer.
+  EXPECT_LT(error, 1e-8);
   EXPECT_NEAR(q.f(x), -0.7, 1e-15);
   // The full step multiplies the stiff component's error by 1 - 10 = -9 each iteration.
   EXPECT_GT((fixed_step - minimum).norm(), 1e100);

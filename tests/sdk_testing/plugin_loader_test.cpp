@@ -51,7 +51,8 @@ TEST(PluginLoader, CreatesAFeatureByNameWithItsDefaults) {
   feature->configure(2, 2);
   Vector s(4);
   s << 0, 0, 3, 4;
-  EXPECT_DOUBLE_EQ(feature->target(s)[0], 5.0);
+  feature->setReference(s);
+  EXPECT_DOUBLE_EQ(feature->target()[0], 5.0);
   EXPECT_DOUBLE_EQ(feature->value(s)[0], 5.0);
 }
 

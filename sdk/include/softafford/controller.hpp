@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "softafford/feature_function.hpp"
 #include "softafford/model_query.hpp"
 #include "softafford/strain.hpp"
 #include "softafford/types.hpp"
@@ -51,6 +52,10 @@ struct ControlInput {
 
   /// The pipeline's model, query-only (see above); null for model-free controllers.
   ModelQuery* model = nullptr;
+  /// The pipeline's features at any marker vector (kappa(s), dkappa/ds(s)), e.g. at predicted
+  /// markers; at input.markers they equal kappa and dkappa_ds. Set by the core in every run;
+  /// valid during computeAction() only.
+  const FeatureFunction* features = nullptr;
 
   /// dL/ds = (kappa - kappa*)^T Q dkappa/ds, as a column vector (d*e).
   Vector lossGradientMarkers() const;
@@ -71,6 +76,21 @@ class Controller {
   /// A one-line status of the last step (solver iterations, ...), written to the run's
   /// controller_status.csv when non-empty (README, outputs); may be empty.
   virtual std::string lastStatus() const { return {}; }
+
+  /// The features the controller predicts for the next measurement, kappa_{k+1} (o entries,
+  /// ControlInput::kappa's units), valid after computeAction(); empty when it makes no
+  /// prediction. The core logs tracking_error = |kappa measured at k+1 - kappa predicted at k|
+  /// (Euclidean norm) per step in log.csv and its mean in summary.json (tracking_error_mean):
+  /// the paper's feature tracking error (Fig. 14b).
+  virtual Vector predictedFeatures() const { return {}; }
+
+  /// Names of the figures lastMetrics() reports each step (e.g. "solve_ms", "evaluations",
+  /// "budget_hit"), fixed once reset() has run. The core writes one log.csv column per name,
+  /// `controller.NAME`, and in summary.json `controller_metrics: {NAME: {mean, max, sum}}`.
+  virtual std::vector<std::string> metricNames() const { return {}; }
+  /// The last step's value of every metricNames() entry, in that order (NaN: not measured
+  /// this step, skipped in the summary's statistics).
+  virtual std::vector<double> lastMetrics() const { return {}; }
 };
 
 }  // namespace softafford

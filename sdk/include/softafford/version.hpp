@@ -14,7 +14,8 @@
 #define SOFTAFFORD_ABI_VERSION SOFTAFFORD_ABI_VERSION_OVERRIDE
 #else
 // 3: ControlInput::model is a ModelQuery*; FeatureDescriptor::setReference() and target();
-//    PluginFactory::create<Interface>() (one typed virtual per kind).
+//    PluginFactory::create<Interface>() (one typed virtual per kind); ControlInput::features
+//    (FeatureFunction); Controller::predictedFeatures(), metricNames(), lastMetrics().
 #define SOFTAFFORD_ABI_VERSION 3
 #endif
 

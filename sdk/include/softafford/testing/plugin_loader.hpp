@@ -76,24 +76,16 @@ class PluginLoader {
                                     const std::string& key_path = "section");
 
  private:
-  std::shared_ptr<void> createRaw(const std::string& yaml, PluginKind kind,
-                                  const std::string& key_path);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
 // The interfaces create() is defined for (in libsoftafford_testing).
-#define SOFTAFFORD_TESTING_DECLARE_CREATE(INTERFACE)                                  \
+#define SOFTAFFORD_TESTING_DECLARE_CREATE(INTERFACE, ID, NAME)                        \
   template <>                                                                         \
   std::shared_ptr<INTERFACE> PluginLoader::create<INTERFACE>(const std::string& yaml, \
                                                              const std::string& key_path);
-SOFTAFFORD_TESTING_DECLARE_CREATE(DeformationModel)
-SOFTAFFORD_TESTING_DECLARE_CREATE(FeatureDescriptor)
-SOFTAFFORD_TESTING_DECLARE_CREATE(AffordanceMetric)
-SOFTAFFORD_TESTING_DECLARE_CREATE(Controller)
-SOFTAFFORD_TESTING_DECLARE_CREATE(SensorSource)
-SOFTAFFORD_TESTING_DECLARE_CREATE(Actuator)
-SOFTAFFORD_TESTING_DECLARE_CREATE(SimulatedWorld)
+SOFTAFFORD_PLUGIN_KINDS(SOFTAFFORD_TESTING_DECLARE_CREATE)
 #undef SOFTAFFORD_TESTING_DECLARE_CREATE
 
 }  // namespace softafford::testing
