@@ -10,6 +10,9 @@ build_dir=$1
 source_dir=$2
 work=$(mktemp -d "${TMPDIR:-/tmp}/softafford-install-XXXXXX")
 trap 'rm -rf "$work"' EXIT
+# On a failing step, show the tail of every log written so far (they are deleted on exit).
+trap 'echo "install test: failed at line $LINENO: $BASH_COMMAND" >&2
+      for f in "$work"/*.log; do [ -f "$f" ] && { echo "== $f" >&2; tail -n 40 "$f" >&2; }; done' ERR
 prefix="$work/prefix"
 
 cmake --install "$build_dir" --prefix "$prefix" >"$work/install.log"
