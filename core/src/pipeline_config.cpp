@@ -72,11 +72,18 @@ PipelineConfig loadPipelineConfig(const std::string& file,
     if (!config.root.find(key)) config.root.set(key, Value::map({}, config.root.location()));
   config.root.assignPaths("");
 
-  pipelineSchema()->validate(
-      config.root, "pipeline", problems, config.base_dir,
-      [&registry, &config](Value& section, PluginKind kind, std::vector<Diagnostic>& out) {
-        registry.validateSection(section, kind, out, config.base_dir, &checkCoreOwnedKeys);
-      });
+  auto validate_section = [&registry, &config](Value& section, PluginKind kind,
+                                               std::vector<Diagnostic>& out) {
+    registry.validateSection(section, kind, out, config.base_dir, &checkCoreOwnedKeys);
+  };
+  const ChoiceResolution choices =
+      resolveChoiceSections(config.root, *pipelineSchema(), validate_section, problems);
+  config.choices = choices.choices;
+  std::vector<Diagnostic> schema_problems;
+  pipelineSchema()->validate(config.root, "pipeline", schema_problems, config.base_dir,
+                             validate_section);
+  for (Diagnostic& d : schema_problems)
+    if (!underAnyPath(d.key_path, choices.failed_paths)) problems.push_back(std::move(d));
   checkSources(config.root, problems);
   checkStop(config.root, problems);
   checkLimits(config.root, problems);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "controller_reports.hpp"
 #include "pipeline.hpp"
 #include "stage_timings.hpp"
 
@@ -51,6 +52,12 @@ struct RunResult {
   int model_steps_at_fixed_budget = 0;
   double loop_rate_hz = 0.0;
   std::vector<std::pair<std::string, TimingStats>> timing_ms;
+  /// log.csv's tracking_error over the logged steps that have one (summary.json's
+  /// tracking_error_mean and tracking_error_steps).
+  FigureStats tracking_error;
+  /// Each controller metric (controller.hpp's metricNames()) over the logged steps where it
+  /// is finite.
+  std::vector<std::pair<std::string, FigureStats>> controller_metrics;
 
   /// 0 task achieved, 1 not achieved, 3 runtime fault, 128 + signal when interrupted (130
   /// for SIGINT, 143 for SIGTERM; 130 for a request without a signal).

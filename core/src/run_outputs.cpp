@@ -44,9 +44,17 @@ std::string freshRunDirectory(const std::string& name) {
 }
 
 void writeResolvedConfig(const PipelineConfig& config, const std::string& dir) {
-  writeFile(fs::path(dir) / "config.resolved.yaml", "# resolved from " + config.file +
-                                                        " by softafford " + versionString() + "\n" +
-                                                        toYaml(config.root));
+  std::string header =
+      "# resolved from " + config.file + " by softafford " + versionString() + "\n";
+  // A choice section is written as its chosen alternative, in place: this file is a plain
+  // pipeline that runs the same; which alternative it was is said here.
+  for (const ChoiceMade& choice : config.choices) {
+    std::string labels;
+    for (const auto& label : choice.labels) labels += (labels.empty() ? "" : ", ") + label;
+    header +=
+        "# " + choice.path + ": use: " + choice.label + " (of the alternatives " + labels + ")\n";
+  }
+  writeFile(fs::path(dir) / "config.resolved.yaml", header + toYaml(config.root));
 }
 
 std::string summaryJson(const Pipeline& p, const RunResult& r) {
@@ -58,6 +66,9 @@ std::string summaryJson(const Pipeline& p, const RunResult& r) {
   json.endObject();
   json.key("plugins").beginObject();
   for (const auto& [section, plugin] : p.plugins) json.field(section, plugin);
+  json.endObject();
+  json.key("choices").beginObject();  // choice sections: slot -> the chosen label
+  for (const ChoiceMade& choice : p.config.choices) json.field(choice.path, choice.label);
   json.endObject();
   json.field("converged", r.converged);
   json.field("stop_reason", r.stop_reason);
@@ -78,6 +89,17 @@ std::string summaryJson(const Pipeline& p, const RunResult& r) {
   json.field("strain_measure", p.limits.strain ? strainMeasureName(p.limits.strain->measure)
                                                : strainMeasureName(StrainMeasure::AreaRatio));
   json.field("final_total_strain", r.final_total_strain);
+  json.field("tracking_error_mean", r.tracking_error.mean());
+  json.field("tracking_error_steps", r.tracking_error.count);
+  json.key("controller_metrics").beginObject();
+  for (const auto& [name, stats] : r.controller_metrics) {
+    json.key(name).beginObject();
+    json.field("mean", stats.mean());
+    json.field("max", stats.count > 0 ? std::optional<double>(stats.max) : std::nullopt);
+    json.field("sum", stats.sum);
+    json.endObject();
+  }
+  json.endObject();
   if (r.affordance_score) {
     json.key("affordance").beginObject();
     json.field("score", *r.affordance_score).field("unit", r.affordance_unit);

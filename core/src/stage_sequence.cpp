@@ -8,6 +8,16 @@
 #include "run_log_format.hpp"
 
 namespace softafford::core {
+namespace {
+
+/// The controller's plugin name, for messages.
+std::string controllerName(const Pipeline& p) {
+  for (const auto& [section, plugin] : p.plugins)
+    if (section == "controller") return plugin;
+  return "controller";
+}
+
+}  // namespace
 
 const std::vector<std::string>& stageNames() {
   static const std::vector<std::string> names = {"sense",   "features", "control", "safety",
@@ -21,13 +31,14 @@ StageSequence::StageSequence(Pipeline& p, const RunOptions& options, Logger& log
       result_(result),
       stop_(p.run.stop),
       timings_(stageNames()),
-      log_(p.run.output.log, options.out_dir, logHeader(p, stageNames())),
+      control_(*p.controller, p.model.get(), p.features, p.limits, p.dt, p.dimension,
+               p.contactCount(), p.markerCount()),
+      reports_(*p.controller, controllerName(p), p.features.size()),
+      log_(p.run.output.log, options.out_dir, logHeader(p, stageNames(), reports_.metricNames())),
       world_(p.world.get(), p.model.get(),
              p.limits.strain ? p.limits.strain->measure : StrainMeasure::AreaRatio,
              p.run.output.frames_every,
              (std::filesystem::path(options.out_dir) / "frames").string()),
-      control_(*p.controller, p.model.get(), p.features, p.limits, p.dt, p.dimension,
-               p.contactCount(), p.markerCount()),
       sense_(*p.sensor, p.marker_rest, p.dimension, p.sensor_timeout),
       latch_(p.run.target_frames),
       features_(p.features),
@@ -87,6 +98,8 @@ StepOutcome StageSequence::step(int step, double t) {
     if (latching) result_.initial_loss = values.loss;
     return values;
   });
+  // The previous step's prediction against this measurement (none at the first step).
+  const std::optional<double> tracking_error = reports_.track(f.kappa);
   const Vector& target = features_.targets().kappa;
   if (auto reason = stop_.check(f.kappa, target, f.loss, result_.initial_loss)) {
     result_.converged = true;
@@ -100,8 +113,10 @@ StepOutcome StageSequence::step(int step, double t) {
   }
   Vector action = timed(kControl, [&] {
     const Vector weights = features_.weights();
-    return control_.compute(
+    Vector a = control_.compute(
         {step, t, sense_.markers(), sense_.valid(), f, target, weights, actuate_.toolPositions()});
+    reports_.collect(*p_.controller);  // a bad prediction or metrics: a fault before acting
+    return a;
   });
   const SafetyVerdict verdict = timed(kSafety, [&] { return safety_.apply(action); });
   result_.clamped_actions += verdict.clamped_contacts;
@@ -114,9 +129,10 @@ StepOutcome StageSequence::step(int step, double t) {
   const std::optional<double> max_strain =
       timed(kWorld, [&] { return world_.afterStep(step, t, p_.dt, features_.targets().markers); });
   timed(kLog, [&] {
-    log_.write(
-        LogRow{step, t, f.loss, f.kappa, sense_.markers(), sense_.valid(), action, max_strain},
-        timings_, kStageCount - 1, control_.status());
+    reports_.record(tracking_error);
+    log_.write(LogRow{step, t, f.loss, f.kappa, sense_.markers(), sense_.valid(), action,
+                      max_strain, tracking_error, reports_.metrics()},
+               timings_, kStageCount - 1, control_.status());
   });
   return StepOutcome::Continue;
 }
@@ -138,6 +154,9 @@ void StageSequence::finish() {
     r.true_final_kappa = p_.features.value(*truth);
     if (targets.has_markers) r.true_marker_rmse_m = targets.markerRmse(*truth, d);
   }
+  r.tracking_error = reports_.trackingStats();
+  for (std::size_t i = 0; i < reports_.metricNames().size(); ++i)
+    r.controller_metrics.emplace_back(reports_.metricNames()[i], reports_.metricStats()[i]);
   for (int stage = 0; stage < kStageCount; ++stage)
     r.timing_ms.emplace_back(stageNames()[stage], timings_.stats(stage));
   log_.flush();

@@ -8,6 +8,7 @@
 
 #include "actuate_stage.hpp"
 #include "control_stage.hpp"
+#include "controller_reports.hpp"
 #include "feature_stage.hpp"
 #include "log_stage.hpp"
 #include "model_stage.hpp"
@@ -55,9 +56,10 @@ class StageSequence {
   RunResult& result_;
   StopCriteria stop_;  // a fresh copy per run (it counts held steps)
   StageTimings timings_;
+  ControlStage control_;  // before reports_ and log_: resets the controller (its metric names)
+  ControllerReports reports_;
   LogStage log_;
   WorldStage world_;
-  ControlStage control_;
   SenseStage sense_;
   TargetLatch latch_;
   FeatureStage features_;

@@ -6,6 +6,8 @@
 #include "softafford/deformation_model.hpp"
 #include "softafford/feature_descriptor.hpp"
 
+#include "control_input_features.hpp"
+
 namespace softafford::testing {
 namespace {
 
@@ -154,6 +156,9 @@ ControlInput ControlInputBuilder::build() const {
   expectSize("weights", input.weights.size(), o, "one per feature component");
   expectSize("dkappa_ds rows", input.dkappa_ds.rows(), o, "one per feature component");
   if (o > 0) expectSize("dkappa_ds columns", input.dkappa_ds.cols(), d * e, "d * markers");
+  input.features = features_.empty()
+                       ? &detail::linearFeatures(input.kappa, input.dkappa_ds, input.markers)
+                       : &detail::stackedFeatures(features_);
   const Vector error = input.kappa - input.kappa_target;
   input.loss = 0.5 * error.dot(input.weights.cwiseProduct(error));
 

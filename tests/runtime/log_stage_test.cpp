@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 
 #include "cli_runner.hpp"
@@ -21,6 +23,8 @@ LogRow row(int step) {
   r.valid = {false};
   r.action = Vector::Constant(2, -2e-4);
   r.max_strain = step == 0 ? std::nullopt : std::optional<double>(1.0625);
+  r.tracking_error = step == 0 ? std::nullopt : std::optional<double>(3.5e-6);
+  r.controller_metrics = {step == 0 ? NAN : 12.0, 0.25};
   return r;
 }
 
@@ -31,21 +35,28 @@ std::vector<std::string> lines(const std::string& path) {
   return out;
 }
 
+constexpr const char* kHeader =
+    "step,t,loss,kappa,m_x,m_y,m_valid,a_x,a_y,max_strain,tracking_error,controller.iterations,"
+    "controller.solve_ms,time_sense_ms";
+
 TEST(LogStage, WritesTheHeaderAndARowPerStepWithTheStageTimes) {
   const std::string dir = test::freshDir("logstage");
   StageTimings timings({"sense", "log"});
   timings.record(0, 0.5);
   {
-    LogStage log(true, dir, "step,t,loss,kappa,m_x,m_y,m_valid,a_x,a_y,max_strain,time_sense_ms");
+    LogStage log(true, dir, kHeader);
     log.write(row(0), timings, 1, "");
     log.write(row(1), timings, 1, "");
     log.flush();
     const auto l = lines(dir + "/log.csv");
     ASSERT_EQ(l.size(), 3u);
-    EXPECT_EQ(l[0], "step,t,loss,kappa,m_x,m_y,m_valid,a_x,a_y,max_strain,time_sense_ms");
-    // 9 significant digits; an unknown strain is an empty cell.
-    EXPECT_EQ(l[1], "0,0,1.25e-07,0.0123456789,0.05,0.05,0,-0.0002,-0.0002,,0.5");
-    EXPECT_EQ(l[2], "1,0.01,1.25e-07,0.0123456789,0.05,0.05,0,-0.0002,-0.0002,1.0625,0.5");
+    EXPECT_EQ(l[0], kHeader);
+    // 9 significant digits; an unknown strain, a missing prediction and a NaN metric are
+    // empty cells.
+    EXPECT_EQ(l[1], "0,0,1.25e-07,0.0123456789,0.05,0.05,0,-0.0002,-0.0002,,,,0.25,0.5");
+    EXPECT_EQ(
+        l[2],
+        "1,0.01,1.25e-07,0.0123456789,0.05,0.05,0,-0.0002,-0.0002,1.0625,3.5e-06,12,0.25,0.5");
   }
   // No controller status: no status file.
   EXPECT_FALSE(std::filesystem::exists(dir + "/controller_status.csv"));

@@ -2,6 +2,8 @@
 // the loss as the core computes it, and a located complaint when sizes disagree.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <softafford/deformation_model.hpp>
 #include <softafford/feature_descriptor.hpp>
 #include <softafford/testing/control_input_builder.hpp>
@@ -45,6 +47,15 @@ TEST(ControlInputBuilder, FeaturesGivenDirectly) {
   EXPECT_EQ(input.model, nullptr);
   // dL/ds = dkappa_ds^T Q (kappa - kappa*) = (2 * 0.5 + 3 * 1) per column.
   EXPECT_EQ(input.lossGradientMarkers(), Vector::Constant(4, 4.0));
+  // ControlInput::features: the given features' first-order expansion about the markers.
+  ASSERT_NE(input.features, nullptr);
+  EXPECT_EQ(input.features->size(), 2);
+  EXPECT_EQ(input.features->value(s), kappa);
+  EXPECT_EQ(input.features->jacobian(s), dkappa_ds);
+  Vector moved = s;
+  moved[1] += 0.25;  // every component has slope 1 in every coordinate
+  EXPECT_EQ(input.features->value(moved), kappa + Vector::Constant(2, 0.25));
+  EXPECT_THROW(input.features->value(Vector::Zero(3)), RuntimeFault);
 }
 
 // From a feature and a model: markers Phi q, the contacts' positions, kappa* from s0.
@@ -81,6 +92,44 @@ TEST(ControlInputBuilder, FeaturesFromAFeatureAndAModel) {
   EXPECT_NEAR(
       ControlInputBuilder(2, 2).model(*model).reference(s0).feature(*other).build().kappa_target[0],
       std::sqrt(5e-4), 1e-15);
+}
+
+// ControlInput::features with configured features: the stacked features at any markers,
+// valid after the builder is gone; its Jacobian against central differences of its values.
+TEST(ControlInputBuilder, FeaturesAtOtherMarkersFromTheConfiguredFeatures) {
+  PluginLoader plugins;
+  auto distance = plugins.create<FeatureDescriptor>("plugin: distance\nmarkers: [0, 1]\n");
+  auto line = plugins.create<FeatureDescriptor>(
+      "plugin: distance\nmarkers: [0, 1]\nline_deviation: true\n");
+  distance->configure(2, 2);
+  line->configure(2, 2);
+  Vector s(4);
+  s << 0.05, 0.08, 0.06, 0.09;
+  const ControlInput input =
+      ControlInputBuilder(2, 1).markers(s).feature(*distance).feature(*line).build();
+  ASSERT_NE(input.features, nullptr);
+  const int o = distance->size() + line->size();
+  ASSERT_EQ(input.features->size(), o);
+  ASSERT_EQ(o, 4);  // distance; distance and the two markers' deviations from their line
+  // At the measured markers it is what the input holds.
+  EXPECT_TRUE(input.features->value(s).isApprox(input.kappa, 1e-15));
+  EXPECT_TRUE(input.features->jacobian(s).isApprox(input.dkappa_ds, 1e-15));
+  // At other markers: the distance is |s_1 - s_0| there (3 cm and 4 cm apart: 5 cm).
+  Vector p(4);
+  p << 0.0, 0.0, 0.03, 0.04;
+  const Vector kappa = input.features->value(p);
+  EXPECT_NEAR(kappa[0], 0.05, 1e-15);
+  EXPECT_NEAR(kappa[1], 0.05, 1e-15);
+  EXPECT_EQ(kappa.segment(1, 3), line->value(p));
+  const Matrix J = input.features->jacobian(p);
+  const double h = 1e-7;
+  for (int k = 0; k < 4; ++k) {
+    Vector plus = p, minus = p;
+    plus[k] += h;
+    minus[k] -= h;
+    const Vector column = (input.features->value(plus) - input.features->value(minus)) / (2 * h);
+    EXPECT_LT((J.col(k) - column).norm(), 1e-7) << k;  // central differences: O(h^2) + round-off
+  }
 }
 
 TEST(ControlInputBuilder, SizesThatDisagreeAreNamed) {

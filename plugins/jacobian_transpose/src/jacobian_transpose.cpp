@@ -45,6 +45,30 @@ JacobianTransposeController::JacobianTransposeController(const Value& params,
 JacobianTransposeController::JacobianTransposeController(JacobianTransposeOptions options)
     : options_(options) {}
 
+Vector JacobianTransposeController::predict(const ControlInput& input, const Vector& action) const {
+  const SparseMatrix& phi = input.model->markerMatrix();
+  const Index o = input.dkappa_ds.rows();
+  if (input.kappa.size() != o || input.dkappa_ds.cols() != phi.rows())
+    throw RuntimeFault("jacobian_transpose: kappa (" + std::to_string(input.kappa.size()) +
+                       ") and dkappa/ds (" + std::to_string(o) + " x " +
+                       std::to_string(input.dkappa_ds.cols()) + ") do not fit the model's " +
+                       std::to_string(phi.rows()) + " marker coordinates");
+  Vector prediction = input.kappa;
+  for (Index i = 0; i < o; ++i) {
+    const Vector dkappa_dq = phi.transpose() * input.dkappa_ds.row(i).transpose();
+    Vector dkappa_da;
+    const SolveReport report =
+        input.model->vectorJacobianProduct(options_.mode, dkappa_dq, dkappa_da);
+    if (!report.converged || dkappa_da.size() != action.size() || !dkappa_da.allFinite())
+      throw RuntimeFault(
+          "jacobian_transpose: the model's vector-Jacobian product for the "
+          "prediction of feature component " +
+          std::to_string(i) + " failed (" + report.method + "): " + report.message);
+    prediction[i] += dkappa_da.dot(action);
+  }
+  return prediction;
+}
+
 Vector JacobianTransposeController::computeAction(const ControlInput& input) {
   ModelQuery* model = input.model;
   if (model == nullptr) throw RuntimeFault("jacobian_transpose: the pipeline gives no model");
@@ -86,6 +110,7 @@ Vector JacobianTransposeController::computeAction(const ControlInput& input) {
       ++clipped;
     }
   }
+  prediction_ = predict(input, action);
   char text[160];
   std::snprintf(text, sizeof(text), "|dL/da| %.3e m, %d/%d clipped to %.2e m, vjp %d it",
                 dL_da.norm(), clipped, input.contact_count, bound, report.iterations);

@@ -9,6 +9,14 @@
 // m, gain in 1/s, so gain * dL/dy is a velocity (m/s). The per-contact bound is the one the
 // pipeline hands every controller (ControlInput::limits.max_action_norm: min(max_action_norm,
 // max_speed * dt) of the pipeline's `limits:`); the law has no bound of its own.
+//
+// One-step prediction (predictedFeatures(), the core's tracking_error): the first-order
+// change of the features under the action taken, with the same model Jacobian,
+//
+//   kappa_pred = kappa + dkappa/ds Phi J a,
+//
+// its rows (dkappa_i/ds Phi) J computed as one vector-Jacobian product each (o adjoint
+// solves per step, o the number of feature components).
 #pragma once
 
 #include <memory>
@@ -39,13 +47,19 @@ class JacobianTransposeController : public Controller {
   /// vector-Jacobian product fails or does not converge.
   Vector computeAction(const ControlInput& input) override;
   std::string lastStatus() const override { return status_; }
+  /// kappa + dkappa/ds Phi J a of the last step (o); empty before the first step.
+  Vector predictedFeatures() const override { return prediction_; }
 
   /// dL/da of the last step (d*l), before gain and clipping.
   const Vector& lastLossGradient() const { return last_gradient_; }
 
  private:
   JacobianTransposeOptions options_;
+  /// kappa + dkappa/ds Phi J a, each row of dkappa/ds Phi J by one VJP.
+  Vector predict(const ControlInput& input, const Vector& action) const;
+
   Vector last_gradient_;
+  Vector prediction_;
   std::string status_;
 };
 

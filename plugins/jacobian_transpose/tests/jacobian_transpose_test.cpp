@@ -159,6 +159,45 @@ INSTANTIATE_TEST_SUITE_P(Modes, JacobianTransposeModes,
                            return std::string(jacobianModeName(info.param));
                          });
 
+// predictedFeatures() = kappa + dkappa/ds Phi J a, against the same formula with ds/da from
+// finite differences of the model's solves, and against the features the model reaches when
+// it solves with the action (the first-order prediction's error is second order in a).
+TEST(JacobianTranspose, PredictsTheFeaturesAfterItsActionToFirstOrder) {
+  auto model = authorsModel();
+  const DistanceTask task = taskFor(*model);
+  JacobianTransposeOptions options;
+  options.gain = 50.0;
+  JacobianTransposeController controller(options);
+  EXPECT_EQ(controller.predictedFeatures().size(), 0);  // nothing predicted yet
+  ControlInput in = task.input(*model);
+  in.limits.max_action_norm = 2e-4;
+  const Vector action = controller.computeAction(in);
+  const Vector predicted = controller.predictedFeatures();
+  ASSERT_EQ(predicted.size(), 1);
+
+  const Matrix marker_jacobian = finiteDifferenceMarkerJacobian(*model, JacobianMode::Static);
+  const double reference_change = (in.dkappa_ds * marker_jacobian * action)(0);
+  ASSERT_GT(std::abs(reference_change), 1e-6);
+  // Measured 1.1e-8 relative (the differences' accuracy); bound 2e-7.
+  const double change = predicted(0) - in.kappa(0);
+  EXPECT_NEAR(change, reference_change, 2e-7 * std::abs(reference_change));
+
+  // The model's own solve with the action: measured |kappa - predicted| = 0.4 % of the
+  // predicted change; with a quarter of the action the remainder is ~1/16 of that.
+  auto distance_after = [&](double scale) {
+    model->setState(model->mesh().rest, Vector::Zero(model->positions().size()));
+    EXPECT_TRUE(model->solveStatic(scale * action).converged);
+    const Vector s = model->markerPositions();
+    return (s.segment(2, 2) - s.segment(0, 2)).norm();
+  };
+  const double error_full = distance_after(1.0) - predicted(0);
+  const double error_quarter = distance_after(0.25) - (in.kappa(0) + 0.25 * change);
+  std::printf("prediction: change %.4e m, error %.3e (full), %.3e (quarter)\n", change, error_full,
+              error_quarter);
+  EXPECT_LT(std::abs(error_full), 0.01 * std::abs(change));
+  EXPECT_NEAR(error_full / error_quarter, 16.0, 1.0);
+}
+
 TEST(JacobianTranspose, EachContactIsClippedToItsBound) {
   auto model = authorsModel();
   const DistanceTask task = taskFor(*model);

@@ -19,6 +19,12 @@
 // target(s0) at the reference markers s0 (reference(), default: the markers), then kappa =
 // value(s) and dkappa/ds = jacobian(s) at the markers s, as the run loop does at its first
 // step. In libsoftafford_sdk.
+//
+// ControlInput::features (the features at any marker vector, as the core sets it): with
+// feature(), the stacked configured features themselves (they must outlive the input, as the
+// model must); with features() given directly, their first-order expansion about the markers,
+// kappa(s) = kappa + dkappa/ds (s - markers) (without features: o = 0). The function stays
+// valid after the builder is gone (it is kept for the life of the process).
 #pragma once
 
 #include <optional>
