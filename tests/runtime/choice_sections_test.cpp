@@ -106,7 +106,7 @@ TEST(ChoiceSections, OneSetSwapsTheControllerAndTheRunIsThePlainSections) {
   EXPECT_EQ(plain.summary["choices"].size(), 0u);
   EXPECT_EQ(slow.summary["plugins"]["controller"].as<std::string>(), "test_controller");
   // The chosen alternative runs exactly as the same section written plainly; the other gain
-  // converges in fewer steps (measured 23 vs 60 steps).
+  // converges in fewer steps (measured 7 vs 41 steps).
   EXPECT_EQ(slow.summary["steps"].as<int>(), plain.summary["steps"].as<int>());
   EXPECT_EQ(slow.summary["final_loss"].as<double>(), plain.summary["final_loss"].as<double>());
   EXPECT_LT(fast.summary["steps"].as<int>(), slow.summary["steps"].as<int>());

@@ -86,7 +86,7 @@ TEST(ControllerReports, AnExactLinearPredictionOnTheSamePlantTracksToRoundOff) {
   ASSERT_EQ(static_cast<int>(tracking.size()), steps);
   EXPECT_TRUE(std::isnan(tracking[0]));  // no prediction before the first step
   // Model and plant are the same linear map and the features are the markers themselves:
-  // only round-off remains (measured max 1.1e-18 m over 1e-3 m steps).
+  // only round-off remains (measured max 6.9e-18 m over 7 steps of up to 1e-3 m).
   EXPECT_LT(maxOf(tracking, 1), 1e-15);
   EXPECT_EQ(r.summary["tracking_error_steps"].as<int>(), steps - 1);
   EXPECT_LT(r.summary["tracking_error_mean"].as<double>(), 1e-15);
@@ -107,7 +107,7 @@ TEST(ControllerReports, AConstantOffsetInThePredictionIsTheTrackingError) {
 
 TEST(ControllerReports, APlantStifferThanTheModelShowsInTheTrackingError) {
   // Negative control: the world moves 1.5x what the model predicts, so every step's error is
-  // half the predicted feature change (measured mean 2.9e-4 m; the first steps move 1 mm per
+  // half the predicted feature change (measured mean 4.8e-4 m over 4 steps; they move 1 mm per
   // contact).
   const ReportsRun exact =
       run({"controller.predict=linear", "max_steps=5", "stop={loss_below: 0.0}"});

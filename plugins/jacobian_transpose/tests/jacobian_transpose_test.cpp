@@ -178,12 +178,13 @@ TEST(JacobianTranspose, PredictsTheFeaturesAfterItsActionToFirstOrder) {
   const Matrix marker_jacobian = finiteDifferenceMarkerJacobian(*model, JacobianMode::Static);
   const double reference_change = (in.dkappa_ds * marker_jacobian * action)(0);
   ASSERT_GT(std::abs(reference_change), 1e-6);
-  // Measured 1.1e-8 relative (the differences' accuracy); bound 2e-7.
+  // Measured 2.0e-9 relative (the differences' accuracy); bound 2e-7 as above.
   const double change = predicted(0) - in.kappa(0);
   EXPECT_NEAR(change, reference_change, 2e-7 * std::abs(reference_change));
 
-  // The model's own solve with the action: measured |kappa - predicted| = 0.4 % of the
-  // predicted change; with a quarter of the action the remainder is ~1/16 of that.
+  // The model's own solve with the action: measured |kappa - predicted| = 1.5e-10 m, 0.0125 %
+  // of the predicted change (1.19e-6 m); with a quarter of the action the remainder is 1/16
+  // of that (measured ratio 16.0): second order.
   auto distance_after = [&](double scale) {
     model->setState(model->mesh().rest, Vector::Zero(model->positions().size()));
     EXPECT_TRUE(model->solveStatic(scale * action).converged);
@@ -192,9 +193,10 @@ TEST(JacobianTranspose, PredictsTheFeaturesAfterItsActionToFirstOrder) {
   };
   const double error_full = distance_after(1.0) - predicted(0);
   const double error_quarter = distance_after(0.25) - (in.kappa(0) + 0.25 * change);
-  std::printf("prediction: change %.4e m, error %.3e (full), %.3e (quarter)\n", change, error_full,
+  std::printf("prediction: change %.4e m (%.2e from FD), error %.3e (full), %.3e (quarter)\n",
+              change, std::abs(change - reference_change) / std::abs(reference_change), error_full,
               error_quarter);
-  EXPECT_LT(std::abs(error_full), 0.01 * std::abs(change));
+  EXPECT_LT(std::abs(error_full), 1e-3 * std::abs(change));
   EXPECT_NEAR(error_full / error_quarter, 16.0, 1.0);
 }
 
