@@ -19,7 +19,13 @@ target_link_libraries(softafford_core PUBLIC softafford_yaml SoftAfford::sdk yam
 target_compile_definitions(softafford_core PRIVATE
   SOFTAFFORD_PLUGIN_SUBDIR="${SOFTAFFORD_PLUGIN_SUBDIR}"
   SOFTAFFORD_PROJECT_VERSION="${PROJECT_VERSION}"
-  SOFTAFFORD_GIT_COMMIT="${SOFTAFFORD_GIT_COMMIT}")
+  SOFTAFFORD_GIT_COMMIT="${SOFTAFFORD_GIT_COMMIT}"
+  SOFTAFFORD_DATA_SUBDIR="${CMAKE_INSTALL_DATADIR}/softafford")
+
+# `softafford plot` runs plot_runs.py from <exe>/../share/softafford, in the build tree and
+# installed.
+configure_file(plot/plot_runs.py "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/softafford/plot_runs.py" COPYONLY)
+install(FILES plot/plot_runs.py DESTINATION "${CMAKE_INSTALL_DATADIR}/softafford")
 
 file(GLOB SOFTAFFORD_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
 add_executable(softafford ${SOFTAFFORD_CLI_SOURCES})

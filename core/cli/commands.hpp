@@ -9,5 +9,7 @@ int commandRun(int argc, char** argv);
 int commandValidate(int argc, char** argv);
 int commandPlugins(int argc, char** argv);
 int commandCheckModel(int argc, char** argv);
+int commandCompare(int argc, char** argv);
+int commandPlot(int argc, char** argv);
 
 }  // namespace softafford::cli

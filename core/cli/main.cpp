@@ -17,6 +17,10 @@ constexpr const char* kUsage =
     "  validate CONFIG     check a pipeline (everything run checks) without running it\n"
     "  plugins [NAME]      list loadable plugins (--json), or one plugin's parameters\n"
     "  check-model CONFIG  check the model's Jacobians against finite differences\n"
+    "  compare RUN_DIR... [--vs RUN_DIR...] [--json]\n"
+    "                      table of runs; Welch's t-test between two groups of runs\n"
+    "  plot RUN_DIR... [--out DIR]\n"
+    "                      PNG figures of loss, strain, tracking error, actions over time\n"
     "  --version           print the version\n"
     "\n"
     "Each command takes --help. Exit status: 0 task achieved, 1 task not achieved,\n"
@@ -42,6 +46,8 @@ int main(int argc, char** argv) {
   if (command == "validate") return softafford::cli::commandValidate(argc, argv);
   if (command == "plugins") return softafford::cli::commandPlugins(argc, argv);
   if (command == "check-model") return softafford::cli::commandCheckModel(argc, argv);
+  if (command == "compare") return softafford::cli::commandCompare(argc, argv);
+  if (command == "plot") return softafford::cli::commandPlot(argc, argv);
   std::fprintf(stderr, "softafford: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return 2;
 }

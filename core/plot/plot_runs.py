@@ -1,0 +1,180 @@
+"""Figures of SoftAfford runs over time, several runs overlaid (run by `softafford plot`).
+
+usage: plot_runs.py --out DIR (--run LOG_CSV LABEL STRAIN_MAX STRAIN_MIN MEASURE)...
+
+STRAIN_MAX and STRAIN_MIN are the run's limits.strain_limit bounds ("none" without a limit),
+MEASURE its strain measure. Writes DIR/loss.png, DIR/max_strain.png, DIR/tracking_error.png
+(when a log has the tracking_error column), DIR/actions.png and DIR/overview.png, and prints
+each file written. Exit status 2 for bad input or a missing matplotlib, 1 for other failures.
+Standard library and matplotlib only (Debian's python3-matplotlib), Agg backend.
+"""
+
+import csv
+import math
+import os
+import re
+import sys
+
+ACTION_COLUMN = re.compile(r"^action(\d+)_([xyz])$")
+
+
+def fail(message):
+    sys.stderr.write("plot_runs.py: error: " + message + "\n")
+    sys.exit(2)
+
+
+def parse_arguments(argv):
+    out_dir, runs, i = None, [], 0
+    while i < len(argv):
+        if argv[i] == "--out" and i + 1 < len(argv):
+            out_dir = argv[i + 1]
+            i += 2
+        elif argv[i] == "--run" and i + 5 < len(argv):
+            log, label, strain_max, strain_min, measure = argv[i + 1:i + 6]
+            runs.append({"log": log, "label": label, "measure": measure,
+                         "strain_max": None if strain_max == "none" else float(strain_max),
+                         "strain_min": None if strain_min == "none" else float(strain_min)})
+            i += 6
+        else:
+            fail("unexpected argument %r (usage: --out DIR (--run LOG LABEL MAX MIN MEASURE)...)"
+                 % argv[i])
+    if out_dir is None or not runs:
+        fail("expected --out DIR and at least one --run")
+    return out_dir, runs
+
+
+def number(text):
+    """A cell of log.csv: a float, or NaN when empty (e.g. max_strain unknown)."""
+    return float(text) if text not in ("", None) else math.nan
+
+
+def read_log(run):
+    path = run["log"]
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError as e:
+        fail("%s: cannot read: %s" % (path, e.strerror))
+    if not rows:
+        fail("%s:1:1: error: expected the header line of a softafford log.csv, got an empty file"
+             % path)
+    header = rows[0]
+    for required in ("t", "loss"):
+        if required not in header:
+            fail("%s:1:1: error: expected a column '%s' in the header of log.csv" % (path, required))
+    columns = {name: [] for name in header}
+    for line_number, row in enumerate(rows[1:], start=2):
+        if len(row) != len(header):
+            fail("%s:%d:1: error: expected %d fields, got %d" % (path, line_number, len(header),
+                                                                 len(row)))
+        for name, cell in zip(header, row):
+            try:
+                columns[name].append(number(cell))
+            except ValueError:
+                fail("%s:%d: error: column %s: expected a number, got %r"
+                     % (path, line_number, name, cell))
+    contacts = {}
+    for name in header:
+        match = ACTION_COLUMN.match(name)
+        if match:
+            contacts.setdefault(int(match.group(1)), []).append(name)
+    action_norms = {}
+    for contact, names in sorted(contacts.items()):
+        action_norms[contact] = [1e3 * math.sqrt(sum(columns[n][k] ** 2 for n in names))
+                                 for k in range(len(rows) - 1)]
+    run.update(t=columns["t"], loss=columns["loss"], max_strain=columns.get("max_strain"),
+               tracking_error=columns.get("tracking_error"), action_norms=action_norms)
+    return run
+
+
+def draw_loss(ax, runs, colors):
+    for run, color in zip(runs, colors):
+        positive = [(t, l) for t, l in zip(run["t"], run["loss"]) if l > 0]
+        if positive:
+            ax.semilogy(*zip(*positive), color=color, label=run["label"])
+    ax.set_ylabel("loss")
+    ax.set_title("loss")
+
+
+def draw_strain(ax, runs, colors):
+    drawn_limits = set()
+    for run, color in zip(runs, colors):
+        if run["max_strain"] is not None:
+            ax.plot(run["t"], run["max_strain"], color=color, label=run["label"])
+        for bound in ("strain_max", "strain_min"):
+            value = run[bound]
+            if value is not None and value > 0 and value not in drawn_limits:
+                drawn_limits.add(value)
+                ax.axhline(value, color="black", linestyle="--", linewidth=1.0,
+                           label="limit %s %g" % (run["measure"], value))
+    measures = sorted({run["measure"] for run in runs})
+    ax.set_ylabel("max element strain (%s)" % ", ".join(measures))
+    ax.set_title("max strain")
+
+
+def draw_tracking(ax, runs, colors):
+    for run, color in zip(runs, colors):
+        if run["tracking_error"] is not None:
+            ax.plot(run["t"], run["tracking_error"], color=color, label=run["label"])
+    ax.set_ylabel("tracking error |kappa(k+1) - kappa_pred(k)|")
+    ax.set_title("feature tracking error")
+
+
+def draw_actions(ax, runs, colors):
+    styles = ["-", "--", ":", "-."]
+    for run, color in zip(runs, colors):
+        for contact, norms in run["action_norms"].items():
+            ax.plot(run["t"], norms, color=color, linestyle=styles[contact % len(styles)],
+                    label="%s contact %d" % (run["label"], contact))
+    ax.set_ylabel("|a_c| (mm per step)")
+    ax.set_title("action norm per contact")
+
+
+def main():
+    out_dir, runs = parse_arguments(sys.argv[1:])
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        fail("matplotlib is not available to %s (%s): install Debian's python3-matplotlib "
+             "(scripts/install-deps)" % (sys.executable, e))
+    runs = [read_log(run) for run in runs]
+    colors = [plt.get_cmap("tab10")(i % 10) for i in range(len(runs))]
+    has_tracking = any(run["tracking_error"] is not None for run in runs)
+    panels = [("loss", draw_loss), ("max_strain", draw_strain)]
+    if has_tracking:
+        panels.append(("tracking_error", draw_tracking))
+    panels.append(("actions", draw_actions))
+    os.makedirs(out_dir, exist_ok=True)
+    for name, draw in panels:
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        draw(ax, runs, colors)
+        ax.set_xlabel("t (s)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="small")
+        fig.tight_layout()
+        path = os.path.join(out_dir, name + ".png")
+        fig.savefig(path, dpi=100)
+        plt.close(fig)
+        print(path)
+    fig, axes = plt.subplots(2, 2, figsize=(12, 8))
+    for ax, (name, draw) in zip(axes.flat, panels):
+        draw(ax, runs, colors)
+        ax.set_xlabel("t (s)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="x-small")
+    for ax in list(axes.flat)[len(panels):]:
+        ax.set_axis_off()
+    fig.tight_layout()
+    path = os.path.join(out_dir, "overview.png")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(path)
+    if not has_tracking:
+        print("tracking_error.png not drawn: no log.csv has a tracking_error column")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
