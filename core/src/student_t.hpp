@@ -6,7 +6,8 @@ namespace softafford::core {
 
 /// The regularized incomplete beta function I_x(a, b) = B(x; a, b) / B(a, b), for
 /// 0 <= x <= 1 and a, b > 0 (Lentz's continued fraction, Numerical Recipes 6.4; relative
-/// accuracy about 1e-14). Throws std::invalid_argument outside that domain.
+/// accuracy about 1e-14 for a, b up to ~1e3; the log-gamma difference of its prefactor loses
+/// about max(a, b) * 1e-16 relative beyond). Throws std::invalid_argument outside that domain.
 double regularizedIncompleteBeta(double a, double b, double x);
 
 /// Two-sided p = P(|T| >= |t|) for T ~ Student's t with `degrees_of_freedom` > 0 (need not be

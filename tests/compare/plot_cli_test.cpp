@@ -1,0 +1,104 @@
+// `softafford plot`: PNG files (magic bytes, > 1 kB) for real short runs and hand-written ones
+// overlaid, the tracking-error figure only when a log has the column, and its errors.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "cli_runner.hpp"
+#include "run_directories.hpp"
+
+namespace fs = std::filesystem;
+
+namespace softafford::test {
+namespace {
+
+/// A PNG file: the 8-byte signature and more than 1 kB (an empty figure is ~10 kB).
+::testing::AssertionResult isPng(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return ::testing::AssertionFailure() << path << " missing";
+  const std::string bytes = readFile(path);
+  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) != 0)
+    return ::testing::AssertionFailure() << path << " has no PNG signature";
+  if (bytes.size() <= 1024)
+    return ::testing::AssertionFailure() << path << " is only " << bytes.size() << " bytes";
+  return ::testing::AssertionSuccess();
+}
+
+bool haveMatplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
+}
+
+TEST(Plot, RealRunsOverlaid) {
+  if (!haveMatplotlib()) GTEST_SKIP() << "skipped: /usr/bin/python3 has no matplotlib";
+  std::string error;
+  const std::string a = shortPretensionRun(1, 12, error);
+  ASSERT_FALSE(a.empty()) << error;
+  const std::string b = shortPretensionRun(2, 12, error);
+  ASSERT_FALSE(b.empty()) << error;
+  const std::string out = freshDir("plots") + "/figures";
+  const CliResult r = runCli({"plot", a, b, "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"loss", "max_strain", "actions", "overview"})
+    EXPECT_TRUE(isPng(out + "/" + name + ".png")) << r.out;
+  // No tracking_error column in these logs (unless the core logs it): then no such figure.
+  const bool logged = readFile(a + "/log.csv").find("tracking_error") != std::string::npos;
+  EXPECT_EQ(fs::exists(out + "/tracking_error.png"), logged) << r.out;
+  // Default output directory: the first run's plots/.
+  const CliResult d = runCli({"plot", a});
+  ASSERT_EQ(d.status, 0) << d.err;
+  EXPECT_TRUE(isPng(a + "/plots/loss.png"));
+}
+
+TEST(Plot, TrackingErrorFigureWhenLogged) {
+  if (!haveMatplotlib()) GTEST_SKIP() << "skipped: /usr/bin/python3 has no matplotlib";
+  const std::string mpc = writtenRun("mpc", "mpc", 2e-5);
+  const std::string jt = writtenRun("jt", "jacobian_transpose", std::nullopt);
+  const std::string out = freshDir("plots-tracking");
+  const CliResult r = runCli({"plot", mpc, jt, "--out", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"loss", "max_strain", "tracking_error", "actions", "overview"})
+    EXPECT_TRUE(isPng(out + "/" + name + ".png")) << r.out;
+}
+
+TEST(PlotErrors, MissingRunPiecesAndUsage) {
+  const std::string run = writtenRun("nolog", "mpc", 1e-5);
+  fs::remove(run + "/log.csv");
+  CliResult r = runCli({"plot", run});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(run + "/log.csv: error: expected log.csv in the run directory"),
+            std::string::npos)
+      << r.err;
+  r = runCli({"plot", freshDir("none") + "/x"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("error: expected a run directory"), std::string::npos) << r.err;
+  r = runCli({"plot"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("missing RUN_DIR"), std::string::npos) << r.err;
+}
+
+TEST(PlotErrors, MissingInterpreterOrMatplotlib) {
+  const std::string run = writtenRun("interp", "mpc", 1e-5);
+  const std::string out = freshDir("plots-none");
+  setenv("SOFTAFFORD_PYTHON", "/nonexistent/python3", 1);
+  CliResult r = runCli({"plot", run, "--out", out});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("/nonexistent/python3: error: expected Debian's Python 3 with matplotlib"),
+            std::string::npos)
+      << r.err;
+  // Python without its site-packages (-S): no matplotlib.
+  const std::string wrapper = freshDir("python") + "/python-without-site";
+  writeFile(wrapper, "#!/bin/sh\nexec /usr/bin/python3 -S \"$@\"\n");
+  fs::permissions(wrapper, fs::perms::owner_all);
+  setenv("SOFTAFFORD_PYTHON", wrapper.c_str(), 1);
+  r = runCli({"plot", run, "--out", out});
+  unsetenv("SOFTAFFORD_PYTHON");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("plot_runs.py: error: matplotlib is not available"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("python3-matplotlib"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out + "/loss.png"));
+}
+
+}  // namespace
+}  // namespace softafford::test
