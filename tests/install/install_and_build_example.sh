@@ -54,6 +54,13 @@ if [ "$status" -ne 0 ]; then
 fi
 grep -q '"converged": true' "$work/run/summary.json"
 grep -q '"features\[0\]": "polygon_area"' "$work/run/summary.json"
+# `softafford plot` finds its script in the installed prefix (share/softafford).
+test -f "$prefix/share/softafford/plot_runs.py"
+if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
+  "$prefix/bin/softafford" plot "$work/run" --out "$work/plots" >"$work/plot.log"
+  test "$(head -c 4 "$work/plots/loss.png" | od -An -c | tr -d ' ')" = '211PNG'
+fi
+"$prefix/bin/softafford" compare "$work/run" --json | grep -q "\"name\": \"custom_feature_polygon_area\""
 
 # The controller example: plugin, unit test, and its pipeline's figures.
 cmake -S "$source_dir/examples/custom_controller" -B "$work/controller" \
