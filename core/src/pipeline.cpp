@@ -2,6 +2,7 @@
 
 #include "actuator_contacts.hpp"
 #include "config_anchor.hpp"
+#include "controller_reports.hpp"
 #include "pipeline_limits.hpp"
 #include "pipeline_points.hpp"
 #include "run_settings.hpp"
@@ -136,6 +137,7 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
   // The checks `run` makes before its first step, made here so that `validate` makes them
   // (the stop criteria against the feature components just above, the controller's reset).
   p.controller->reset(p.dimension, p.contactCount(), p.markerCount());
+  ControllerReports(*p.controller, root.at("controller").getString("plugin"), p.features.size());
   return pipeline;
 }
 

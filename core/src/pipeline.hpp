@@ -57,9 +57,9 @@ NodeList resolveContactNodes(const DeformationModel& model, const Value& contact
 
 /// Builds every plugin of a validated config and wires contacts, markers and features, reads
 /// the run settings (RunSettings), then makes every check `run` makes before its first step (stop
-/// criteria against the feature components, the controller's reset(), the features at the markers'
-/// rest positions), so that `validate` and `run` reject the same pipelines. Throws ConfigError
-/// (anchored in the YAML) or RuntimeFault.
+/// criteria against the feature components, the controller's reset() and metric names, the features
+/// at the markers' rest positions), so that `validate` and `run` reject the same pipelines. Throws
+/// ConfigError (anchored in the YAML) or RuntimeFault.
 std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& registry);
 
 }  // namespace softafford::core
