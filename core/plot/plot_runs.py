@@ -19,7 +19,9 @@ ACTION_COLUMN = re.compile(r"^action(\d+)_([xyz])$")
 
 
 def fail(message):
-    sys.stderr.write("plot_runs.py: error: " + message + "\n")
+    """Exit status 2 with `message`; one located in a file starts "FILE:LINE:COL: error: "."""
+    located = re.match(r"^[^ ]+:\d+(:\d+)?: error: ", message)
+    sys.stderr.write(("" if located else "plot_runs.py: error: ") + message + "\n")
     sys.exit(2)
 
 
@@ -54,7 +56,7 @@ def read_log(run):
         with open(path, newline="") as f:
             rows = list(csv.reader(f))
     except OSError as e:
-        fail("%s: cannot read: %s" % (path, e.strerror))
+        fail("cannot read %s: %s" % (path, e.strerror))
     if not rows:
         fail("%s:1:1: error: expected the header line of a softafford log.csv, got an empty file"
              % path)
@@ -62,16 +64,21 @@ def read_log(run):
     for required in ("t", "loss"):
         if required not in header:
             fail("%s:1:1: error: expected a column '%s' in the header of log.csv" % (path, required))
-    columns = {name: [] for name in header}
+    # Only the columns drawn are read as numbers: others (e.g. a controller's own figures)
+    # may hold anything.
+    used = [i for i, name in enumerate(header)
+            if name in ("t", "loss", "max_strain", "tracking_error") or ACTION_COLUMN.match(name)]
+    columns = {header[i]: [] for i in used}
     for line_number, row in enumerate(rows[1:], start=2):
         if len(row) != len(header):
             fail("%s:%d:1: error: expected %d fields, got %d" % (path, line_number, len(header),
                                                                  len(row)))
-        for name, cell in zip(header, row):
+        for i in used:
+            name, cell = header[i], row[i]
             try:
                 columns[name].append(number(cell))
             except ValueError:
-                fail("%s:%d: error: column %s: expected a number, got %r"
+                fail("%s:%d:1: error: column %s: expected a number, got %r"
                      % (path, line_number, name, cell))
     contacts = {}
     for name in header:
@@ -152,7 +159,8 @@ def main():
         draw(ax, runs, colors)
         ax.set_xlabel("t (s)")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize="small")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize="small")
         fig.tight_layout()
         path = os.path.join(out_dir, name + ".png")
         fig.savefig(path, dpi=100)
@@ -163,7 +171,8 @@ def main():
         draw(ax, runs, colors)
         ax.set_xlabel("t (s)")
         ax.grid(True, alpha=0.3)
-        ax.legend(fontsize="x-small")
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(fontsize="x-small")
     for ax in list(axes.flat)[len(panels):]:
         ax.set_axis_off()
     fig.tight_layout()

@@ -77,6 +77,28 @@ TEST(PlotErrors, MissingRunPiecesAndUsage) {
   EXPECT_NE(r.err.find("missing RUN_DIR"), std::string::npos) << r.err;
 }
 
+TEST(PlotErrors, MalformedLogIsLocated) {
+  if (!haveMatplotlib()) GTEST_SKIP() << "skipped: /usr/bin/python3 has no matplotlib";
+  const std::string run = writtenRun("badlog", "mpc", 1e-5);
+  const std::string out = freshDir("plots-badlog");
+  writeFile(run + "/log.csv", "step,t,loss,controller.note\n0,0,1e-5,fine\n1,abc,1e-6,ok\n");
+  CliResult r = runCli({"plot", run, "--out", out});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(run + "/log.csv:3:1: error: column t: expected a number, got 'abc'"),
+            std::string::npos)
+      << r.err;
+  writeFile(run + "/log.csv", "step,t\n0,0\n");
+  r = runCli({"plot", run, "--out", out});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(run + "/log.csv:1:1: error: expected a column 'loss'"), std::string::npos)
+      << r.err;
+  // A column it does not draw may hold text (a controller's own figures).
+  writeFile(run + "/log.csv", "step,t,loss,controller.note\n0,0,1e-5,fine\n1,0.01,1e-6,ok\n");
+  r = runCli({"plot", run, "--out", out});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(isPng(out + "/loss.png"));
+}
+
 TEST(PlotErrors, MissingInterpreterOrMatplotlib) {
   const std::string run = writtenRun("interp", "mpc", 1e-5);
   const std::string out = freshDir("plots-none");
