@@ -2,7 +2,7 @@
 # Both install missing Debian packages first (scripts/install-deps).
 JOBS ?= 2
 BUILD_DIR ?= build
-DEMO_CONFIG ?= configs/paper/pretension_jt.yaml
+DEMO_CONFIG ?= configs/paper/pretension_mpc.yaml
 CMAKE_FLAGS ?=
 
 .PHONY: all deps configure build test test-asan demo bench format clean

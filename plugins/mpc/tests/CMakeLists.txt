@@ -20,3 +20,16 @@ target_link_libraries(softafford_mpc_plugin_test PRIVATE SoftAfford::testing GTe
 add_dependencies(softafford_mpc_plugin_test softafford_plugin_mpc softafford_plugin_pd
                  softafford_plugin_distance)
 gtest_discover_tests(softafford_mpc_plugin_test TEST_PREFIX "mpc_plugin.")
+
+# The MPC pipelines run through the CLI, outcome figures asserted (configs.run.mpc.*).
+add_executable(mpc_pipeline_outcome_test mpc_pipeline_outcome_test.cpp
+               "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
+target_include_directories(mpc_pipeline_outcome_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
+target_link_libraries(mpc_pipeline_outcome_test PRIVATE GTest::gtest_main yaml-cpp)
+target_compile_definitions(mpc_pipeline_outcome_test PRIVATE
+                           SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
+                           PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_dependencies(mpc_pipeline_outcome_test softafford softafford_plugin_mpc softafford_plugin_pd
+                 softafford_plugin_sim_tissue softafford_plugin_distance softafford_plugin_angle
+                 softafford_plugin_multi_point)
+gtest_discover_tests(mpc_pipeline_outcome_test TEST_PREFIX "configs.run.mpc." PROPERTIES TIMEOUT 900)

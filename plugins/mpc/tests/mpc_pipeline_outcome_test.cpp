@@ -1,0 +1,143 @@
+// The MPC pipelines of the paper's closed-loop experiments (configs/paper/*_mpc.yaml,
+// configs/liver/liver_retraction_mpc.yaml) run to their end through the CLI, with their
+// outcome figures asserted from summary.json and log.csv: steps, the plant's TRUE final
+// features (summary.json true_final_kappa, noise-free), and the WORLD's largest strain at
+// every step (log.csv max_strain). Bounds are the measured values (seed 1) with stated
+// margins. The negative controls are the jacobian_transpose runs of the same tasks
+// (tests/configs/pipeline_outcome_test.cpp: pre-tension det F 1.874, liver 1.990).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+namespace softafford {
+namespace {
+
+struct Outcome {
+  test::CliResult cli;
+  YAML::Node summary;
+  std::vector<double> world_strain;  // log.csv max_strain, one per step
+};
+
+std::vector<double> column(const std::string& csv_path, const std::string& name) {
+  std::ifstream in(csv_path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) return {};
+  const auto index = static_cast<std::size_t>(it - header.begin());
+  std::vector<double> values;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    for (std::size_t k = 0; k <= index && std::getline(ls, cell, ','); ++k) {
+    }
+    values.push_back(std::stod(cell));
+  }
+  return values;
+}
+
+Outcome runToTheEnd(const std::string& config) {
+  Outcome r;
+  const std::string dir = test::freshDir("mpc_outcome");
+  r.cli = test::runCli({"run", std::string(PROJECT_CONFIG_DIR) + "/" + config, "--out", dir}, 900);
+  r.summary = test::readJson(dir + "/summary.json");
+  r.world_strain = column(dir + "/log.csv", "max_strain");
+  std::printf("%s\n", r.cli.out.c_str());
+  return r;
+}
+
+/// max_i |true_final_kappa_i - target_i|
+double trueFeatureError(const Outcome& r) {
+  const YAML::Node truth = r.summary["true_final_kappa"], target = r.summary["target_kappa"];
+  double worst = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    worst = std::max(worst, std::abs(truth[i].as<double>() - target[i].as<double>()));
+  return worst;
+}
+
+double largest(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end());
+}
+
+void print(const char* name, const Outcome& r) {
+  std::printf("%s: %d steps, true feature error %.3e, world max strain %.4f (summary %.4f)\n", name,
+              r.summary["steps"].as<int>(), trueFeatureError(r), largest(r.world_strain),
+              r.summary["max_strain"].as<double>());
+}
+
+// Experiment 1: converges; the strain limit is enforced on the model (the plant's det F is
+// higher, see the pipeline's notes).
+TEST(MpcPretension, ConvergesWithinATenthOfAMillimetre) {
+  const Outcome r = runToTheEnd("paper/pretension_mpc.yaml");
+  ASSERT_EQ(r.cli.status, 0) << r.cli.err;
+  print("pretension_mpc", r);
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "feature_error_below");
+  const int steps = r.summary["steps"].as<int>();
+  EXPECT_GE(steps, 220);  // measured 251 (jacobian_transpose: 387)
+  EXPECT_LE(steps, 290);
+  EXPECT_LT(trueFeatureError(r), 1e-4);  // measured 4.0e-5 m
+  ASSERT_EQ(r.world_strain.size(), static_cast<std::size_t>(steps));
+  EXPECT_NEAR(largest(r.world_strain), 1.774, 0.03);  // measured 1.7740
+}
+
+// Experiment 2 (Fig. 8): with the margin that makes the model's bound hold on the plant, the
+// {55, 98} pre-tension stops short with the world's det F at the limit.
+TEST(MpcStrainLimit, Contacts55And98StopShortAtTheLimit) {
+  const Outcome r = runToTheEnd("paper/strain_limit_55_98_mpc.yaml");
+  ASSERT_EQ(r.cli.status, 1) << r.cli.err;  // not achieved (max_steps)
+  print("strain_limit_55_98_mpc", r);
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "max_steps");
+  ASSERT_EQ(r.world_strain.size(), 400u);
+  // The world's det F never above 1.4, and at the limit: measured 1.3746.
+  EXPECT_LE(largest(r.world_strain), 1.4);
+  EXPECT_GE(largest(r.world_strain), 1.35);
+  // Stopped short: the stop bound is 1e-4 m; measured true errors 0.46, 1.01, 0.94 mm.
+  EXPECT_GT(trueFeatureError(r), 5e-4);
+  // Not a weak controller: the loss fell to a fifth (measured 1.00e-5 -> 2.03e-6) and no
+  // step ever crossed the limit.
+  EXPECT_LT(r.summary["final_loss"].as<double>(), 0.3 * r.summary["initial_loss"].as<double>());
+}
+
+TEST(MpcStrainLimit, Contacts77And118ConvergeUnderTheLimit) {
+  const Outcome r = runToTheEnd("paper/strain_limit_77_118_mpc.yaml");
+  ASSERT_EQ(r.cli.status, 0) << r.cli.err;
+  print("strain_limit_77_118_mpc", r);
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "feature_error_below");
+  const int steps = r.summary["steps"].as<int>();
+  EXPECT_GE(steps, 50);  // measured 59
+  EXPECT_LE(steps, 75);
+  EXPECT_LT(trueFeatureError(r), 1e-4);  // measured 1.0e-5 m
+  EXPECT_LE(largest(r.world_strain), 1.4);
+  EXPECT_NEAR(largest(r.world_strain), 1.221, 0.03);  // measured 1.2209
+}
+
+// Experiment 3 (Fig. 10): cosine 0.78 at marker 30 with both legs kept.
+TEST(MpcAngle, ReachesTheCosineWithTheLegsKept) {
+  const Outcome r = runToTheEnd("paper/angle_mpc.yaml");
+  ASSERT_EQ(r.cli.status, 0) << r.cli.err;
+  print("angle_mpc", r);
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "feature_error_below");
+  const int steps = r.summary["steps"].as<int>();
+  EXPECT_GE(steps, 55);  // measured 67
+  EXPECT_LE(steps, 85);
+  const YAML::Node truth = r.summary["true_final_kappa"], target = r.summary["target_kappa"];
+  // Measured true errors: cosine 2.6e-4, legs 4.6e-6 and 1.6e-5 m.
+  EXPECT_LT(std::abs(truth[0].as<double>() - 0.78), 1e-3);
+  EXPECT_LT(std::abs(truth[1].as<double>() - target[1].as<double>()), 1e-4);
+  EXPECT_LT(std::abs(truth[2].as<double>() - target[2].as<double>()), 1e-4);
+  EXPECT_NEAR(largest(r.world_strain), 1.347, 0.03);  // measured 1.3469, limit 1.4
+}
+
+}  // namespace
+}  // namespace softafford
