@@ -10,6 +10,10 @@ namespace {
 
 constexpr const char* kPlugin = "mpc";
 
+enum class Recovery { LeastViolation, WithCost };
+constexpr auto kRecoveries = choiceTable<Recovery>(
+    {{"least_violation", Recovery::LeastViolation}, {"with_cost", Recovery::WithCost}});
+
 constexpr auto kJacobianModes =
     choiceTable<JacobianMode>({{"static", JacobianMode::Static}, {"step", JacobianMode::Step}});
 
@@ -71,6 +75,12 @@ std::shared_ptr<const ParameterSchema> mpcSchema() {
             "limits.strain_limit. The strain is measured on the model, whose coarser mesh can "
             "underestimate the tissue's peak next to a tool; the margin covers that (see the "
             "pipelines' notes)");
+    s->choice("infeasible_start", kRecoveries, Recovery::LeastViolation)
+        .doc(
+            "when the model's strain is already outside the limit: least_violation applies the "
+            "action that reduces the worst violation fastest (the others stand still); "
+            "with_cost then minimises the task's cost with the bounds relaxed halfway to that "
+            "least violation, so the violation still shrinks each step while the task goes on");
     s->sectionList("half_spaces", halfSpaceSchema())
         .optional()
         .doc(
@@ -96,6 +106,8 @@ MpcControllerOptions mpcOptionsFrom(const Value& params) {
   o.settings.max_evaluations = static_cast<int>(params.getInt("max_evaluations"));
   o.jacobian = kJacobianModes.read(params, "jacobian", kPlugin);
   o.strain_margin = params.getReal("strain_margin");
+  o.settings.recover_with_cost =
+      kRecoveries.read(params, "infeasible_start", kPlugin) == Recovery::WithCost;
   if (params.has("half_spaces")) {
     for (const Value& entry : params.at("half_spaces").asList()) {
       HalfSpace h;

@@ -9,6 +9,7 @@
 //     max_evaluations: 500       # objective evaluations per solve
 //     jacobian: static           # the linearisation dq/da
 //     strain_margin: 0.0         # plan against the strain limit tightened by this
+//     infeasible_start: least_violation   # or with_cost (mpc_solver.hpp)
 //     half_spaces:               # optional admissible half-planes n^T a_c <= offset
 //       - {contact: 0, normal: [1.0, 0.0], offset: 0.0}
 //

@@ -87,6 +87,9 @@ struct MpcSettings {
   double constraint_tolerance = 1e-9;  ///< in units of a_max (every constraint is scaled)
   double active_tolerance = 1e-6;      ///< a constraint within this of its bound is active
   bool prune_strain = true;            ///< provable pruning of strain bounds (strain_rows.hpp)
+  /// Infeasible start: after the least-violation action, minimise the cost with the bounds
+  /// relaxed halfway to it (mpc_solver.hpp); false (default): the least-violation action alone.
+  bool recover_with_cost = false;
 };
 
 /// NLOPT_LD_SLSQP for "LD_SLSQP" etc.; std::invalid_argument for a name NLopt does not know

@@ -51,17 +51,18 @@ struct Scaled {
   double best_cost = std::numeric_limits<double>::infinity();
 };
 
-// Largest tau in [0, 1] with tau * u feasible (u = 0 is feasible and every constraint convex,
-// so the feasible part of the segment is [0, tau]), by bisection.
-Vector scaledTowardZero(const ScaledConstraints& constraints, const Vector& u) {
-  if (!u.allFinite()) return Vector::Zero(u.size());
+// The point anchor + tau (u - anchor) with the largest tau in [0, 1] that is feasible, by
+// bisection: the anchor is feasible (the zero plan, or the recovery plan of an infeasible
+// start) and every constraint convex, so the feasible part of the segment is [0, tau].
+Vector scaledToward(const ScaledConstraints& constraints, const Vector& anchor, const Vector& u) {
+  if (!u.allFinite()) return anchor;
   if (constraints.count() == 0 || constraints.maxViolation(u) <= 0.0) return u;
   double lo = 0.0, hi = 1.0;
   for (int k = 0; k < 60; ++k) {
     const double mid = 0.5 * (lo + hi);
-    (constraints.maxViolation(mid * u) <= 0.0 ? lo : hi) = mid;
+    (constraints.maxViolation(anchor + mid * (u - anchor)) <= 0.0 ? lo : hi) = mid;
   }
-  return lo * u;
+  return anchor + lo * (u - anchor);
 }
 
 double objective(unsigned n, const double* u_data, double* grad, void* data) {
@@ -236,14 +237,12 @@ MpcResult solveInfeasibleStart(const MpcProblem& p, const FeatureEvaluator& feat
 
 }  // namespace
 
-MpcResult MpcSolver::solve(const MpcProblem& p, const FeatureEvaluator& features) const {
-  validate(p, features.size());
-  const auto start = Clock::now();
-  if (p.strain && worstStrainViolation(p.strain->current, p.strain->min, p.strain->max) > 0.0) {
-    MpcResult result = solveInfeasibleStart(p, features, settings_);
-    result.solve_time_s = std::chrono::duration<double>(Clock::now() - start).count();
-    return result;
-  }
+namespace {
+
+// The cost problem from a feasible anchor plan u_anchor (scaled, h*d*l): the zero plan
+// normally, the recovery plan of an infeasible start (see solve()).
+MpcResult solveFrom(const MpcProblem& p, const FeatureEvaluator& features,
+                    const MpcSettings& settings_, const Vector& anchor) {
   const Index n = p.variableCount();
   Scaled s(p, features, settings_.prune_strain);
   s.a_max = p.max_action_norm;
@@ -256,15 +255,15 @@ MpcResult MpcSolver::solve(const MpcProblem& p, const FeatureEvaluator& features
     s.cost_scale = c0 > 0.0 ? 1.0 / c0 : 1.0;
   }
 
-  Vector u0 = p.initial_guess.size() == n ? Vector(p.initial_guess / s.a_max) : Vector::Zero(n);
+  Vector u0 = p.initial_guess.size() == n ? Vector(p.initial_guess / s.a_max) : anchor;
   for (Index i = 0; i < p.horizon * p.contact_count; ++i) {
     auto block = u0.segment(i * p.dimension, p.dimension);
     if (block.norm() > 1.0) block /= block.norm();
   }
-  // A warm start that breaks a linear bound is still a valid start for SLSQP; the zero plan is
-  // feasible here (no infeasible start, half-space offsets >= 0) and seeds the best iterate.
-  s.best = Vector::Zero(n);
-  s.best_cost = s.cost_scale * s.cost.evaluate(Vector::Zero(n), nullptr);
+  // A warm start that breaks a linear bound is still a valid start for SLSQP; the anchor is
+  // feasible (the zero plan: half-space offsets >= 0) and seeds the best iterate.
+  s.best = anchor;
+  s.best_cost = s.cost_scale * s.cost.evaluate(s.a_max * anchor, nullptr);
 
   NloptHandle handle(settings_.algorithm, static_cast<unsigned>(n));
   ForceStop stop{handle.opt, &s};
@@ -307,7 +306,7 @@ MpcResult MpcSolver::solve(const MpcProblem& p, const FeatureEvaluator& features
     const Vector last = s.last;
     for (const Vector* source : {&last, &returned}) {
       if (source->size() != n) continue;
-      const Vector scaled = scaledTowardZero(s.constraints, *source);
+      const Vector scaled = scaledToward(s.constraints, anchor, *source);
       const double c = scaledCost(scaled);
       if (c < plan_cost) {
         plan = scaled;
@@ -324,7 +323,45 @@ MpcResult MpcSolver::solve(const MpcProblem& p, const FeatureEvaluator& features
     if (block.norm() > 1.0) block /= block.norm();
   }
   finish(p, features, s.cost, s.constraints, settings_, s.a_max * plan, result);
-  result.solve_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace
+
+MpcResult MpcSolver::solve(const MpcProblem& p, const FeatureEvaluator& features) const {
+  validate(p, features.size());
+  const auto start = Clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  if (!p.strain || worstStrainViolation(p.strain->current, p.strain->min, p.strain->max) <= 0.0) {
+    MpcResult result = solveFrom(p, features, settings_, Vector::Zero(p.variableCount()));
+    result.solve_time_s = elapsed();
+    return result;
+  }
+  MpcResult recovery = solveInfeasibleStart(p, features, settings_);
+  const double before = recovery.worst_violation_before, after = recovery.worst_violation_after;
+  if (!settings_.recover_with_cost || !(after < before)) {
+    recovery.solve_time_s = elapsed();
+    return recovery;
+  }
+  // The task goes on while the violation shrinks: minimise the cost with every strain bound
+  // relaxed by r = (v_0 + max(v*, 0)) / 2 (v_0 the worst violation now, v* the least one
+  // action can reach), so the worst predicted violation is at most halfway from v_0 to v*.
+  // The recovery plan (a_0 reaching v*, then standing still) is feasible for it: the anchor.
+  MpcProblem relaxed = p;
+  const double r = 0.5 * (before + std::max(after, 0.0));
+  relaxed.strain->max += r;
+  relaxed.strain->min -= r;
+  relaxed.initial_guess.resize(0);
+  const Vector anchor = recovery.actions / p.max_action_norm;
+  MpcResult result = solveFrom(relaxed, features, settings_, anchor);
+  result.evaluations += recovery.evaluations;
+  const LinearStrain& s = *p.strain;
+  result.worst_violation_before = before;
+  result.worst_violation_after =
+      worstStrainViolation(s.current + s.jacobian * result.first_action, s.min, s.max);
+  result.infeasible_start = true;
+  result.status_name = "INFEASIBLE_START, COST (" + result.status_name + ")";
+  result.solve_time_s = elapsed();
   return result;
 }
 

@@ -10,7 +10,13 @@
 // - strain already outside its bounds at s_0 (infeasible start): the plan is the single action
 //   a_0 minimising the worst predicted bound excess, max_e max(eps_e(a_0) - eps_max, eps_min -
 //   eps_e(a_0)), under the norm and half-space bounds (variables (u_0, t), minimise t, SLSQP);
-//   later actions are 0; infeasible_start = true. Never a NaN.
+//   later actions are 0; infeasible_start = true. Never a NaN. With recover_with_cost
+//   (plugin: infeasible_start: with_cost) the cost is minimised from that plan with every strain
+//   bound relaxed by r = (v_0 + max(v*, 0)) / 2, v_0 the worst violation now and v* the one the
+//   least-violation action reaches: the worst predicted violation after a_0 is at most halfway from
+//   v_0 to v* (it shrinks every step) while the task goes on, instead of a full step away from it
+//   that undoes the task's progress (the chattering of the least-violation action alone at an
+//   active limit). Skipped when v* is not below v_0 (the least-violation plan is returned).
 // - otherwise the cheapest feasible (within 10 * constraint_tolerance, min 1e-7, units of
 //   a_max) of: NLopt's point; the best feasible point any objective evaluation saw, the zero
 //   plan at worst (used_best_feasible); and, when NLopt's point is infeasible or a budget

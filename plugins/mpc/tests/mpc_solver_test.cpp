@@ -4,6 +4,8 @@
 // discount's limits.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <Eigen/Cholesky>
 
 #include <random>
@@ -240,7 +242,7 @@ TEST(MpcSolver, InfeasibleStartReducesTheWorstViolationFastest) {
   s.current(0) = 1.45;
   s.max = 1.4;
   p.strain = s;
-  const MpcResult r = MpcSolver().solve(p, kIdentity);
+  const MpcResult r = MpcSolver().solve(p, kIdentity);  // the default: least violation
   EXPECT_TRUE(r.infeasible_start);
   EXPECT_TRUE(r.first_action.allFinite());
   // Measured errors below 1e-16; bounds 1e-12.
@@ -248,6 +250,20 @@ TEST(MpcSolver, InfeasibleStartReducesTheWorstViolationFastest) {
   EXPECT_NEAR(r.worst_violation_before, 0.05, 1e-12);
   EXPECT_NEAR(r.worst_violation_after, 0.03, 1e-12);
   EXPECT_EQ(r.predicted_kappa.size(), 4);
+
+  // With the cost (recover_with_cost): the violation at most halfway from 0.05 to the least
+  // reachable 0.03, i.e. <= 0.04, and the task's cost lower than the fastest plan's (the
+  // target wants contact 0 at +x, against the recovery).
+  MpcSettings with_cost;
+  with_cost.recover_with_cost = true;
+  const MpcResult c = MpcSolver(with_cost).solve(p, kIdentity);
+  EXPECT_TRUE(c.infeasible_start);
+  EXPECT_LE(c.worst_violation_after, 0.04 + 1e-9);
+  EXPECT_LT(c.worst_violation_after, c.worst_violation_before);
+  EXPECT_LE(c.max_violation, 1e-7);  // feasible for the relaxed bounds
+  std::printf("recovery with cost: violation 0.05 -> %.4f, cost %.3e (fastest %.3e)\n",
+              c.worst_violation_after, c.cost, r.cost);
+  EXPECT_LT(c.cost, r.cost);
 }
 
 TEST(MpcSolver, EvaluationBudgetStillReturnsAFeasiblePlan) {

@@ -1,0 +1,191 @@
+// The MPC on the two shipped scenes, through the plugin's controller class (MpcController):
+// - solve: one MPC solve (MpcSolver) for h = 1, 3, 5 with EVERY element's strain bounds
+//   (det F in [0, 1.4]; provable pruning on, as the plugin runs), linearised at the state;
+// - tick: the whole control tick of a run, model step with the last action + the model's
+//   static Jacobian and strain gradient + MPC h = 3 + the features at the predicted markers
+//   (MpcController::computeAction does the last three), along a moving state.
+// Scenes: `pretension` (experiment 1: the 121-node PD sheet, contacts 55 and 98, markers 93
+// and 105, distance x1.10 with the line deviations, a_max 2e-4 m, pre-stretched by 10 static
+// pushes) and `liver` (experiment 5: configs/meshes/liver.msh, 1309 nodes, 5760 tets, base
+// fixed, contact 1290, marker 1306 to a 7.3 cm offset, a_max 1e-3 m, Hessian-preconditioned
+// Jacobian as liver_retraction_mpc.yaml).
+//   build/bin/mpc_tick_bench --benchmark_min_time=0.5
+#include <benchmark/benchmark.h>
+
+#include <memory>
+#include <string>
+
+#include "mpc_controller.hpp"
+#include "pd_model.hpp"
+#include "pretension_scene.hpp"
+#include "softafford/feature_function.hpp"
+#include "softafford/mesh_io.hpp"
+#include "test_features.hpp"
+
+#ifndef SOFTAFFORD_CONFIG_DIR
+#error "SOFTAFFORD_CONFIG_DIR must name the repository's configs/ folder"
+#endif
+
+namespace {
+using namespace softafford;
+using namespace softafford::mpc;
+
+// A FeatureEvaluator as the SDK's FeatureFunction (what the core hands the controller).
+class EvaluatorFunction : public FeatureFunction {
+ public:
+  explicit EvaluatorFunction(FunctionFeatures f) : f_(std::move(f)) {}
+  int size() const override { return f_.size(); }
+  Vector value(const Vector& s) const override {
+    Vector k;
+    Matrix j;
+    f_.evaluate(s, k, j);
+    return k;
+  }
+  Matrix jacobian(const Vector& s) const override {
+    Vector k;
+    Matrix j;
+    f_.evaluate(s, k, j);
+    return j;
+  }
+
+ private:
+  FunctionFeatures f_;
+};
+
+struct Scene {
+  std::unique_ptr<pd::PdModel> model;
+  std::unique_ptr<EvaluatorFunction> features;
+  Vector kappa_target, weights;
+  double a_max = 0.0;
+  int d = 2, l = 0;
+
+  ControlInput input() const {
+    ControlInput in;
+    in.dimension = d;
+    in.contact_count = l;
+    in.markers = model->markerPositions();
+    in.marker_valid.assign(model->markerCount(), true);
+    in.kappa = features->value(in.markers);
+    in.dkappa_ds = features->jacobian(in.markers);
+    in.kappa_target = kappa_target;
+    in.weights = weights;
+    in.limits.max_action_norm = a_max;
+    in.limits.strain = StrainLimit{StrainMeasure::AreaRatio, 0.0, 1.4};
+    in.model = model.get();
+    in.features = features.get();
+    return in;
+  }
+};
+
+Scene pretension() {
+  testing::PretensionScene p = testing::makePretensionScene(3);
+  Scene s;
+  s.model = std::move(p.model);
+  s.features = std::make_unique<EvaluatorFunction>(testing::pretensionFeatures(p));
+  s.kappa_target = p.problem.kappa_target;
+  s.weights = p.problem.weights;
+  s.a_max = 2e-4;
+  s.l = 2;
+  return s;
+}
+
+Scene liver() {
+  Scene s;
+  const Mesh mesh = readGmsh(std::string(SOFTAFFORD_CONFIG_DIR) + "/meshes/liver.msh");
+  NodeList fixed;
+  for (int i = 0; i < mesh.nodeCount(); ++i)
+    if (mesh.rest(3 * i + 2) <= 0.005) fixed.push_back(i);
+  pd::PdSettings settings;
+  settings.material.youngs_modulus = 3000.0;
+  settings.material.poisson_ratio = 0.3;
+  settings.jacobian.preconditioner = pd::SensitivityPreconditioner::Hessian;
+  s.model = std::make_unique<pd::PdModel>(mesh, fixed, settings);
+  s.model->setContacts({1290});
+  s.model->setMarkers({EmbeddedPoint{{1306}, {1.0}}});
+  const Vector s0 = s.model->markerPositions();
+  s.features = std::make_unique<EvaluatorFunction>(
+      testing::linearFeatures(Matrix::Identity(3, 3), Vector::Zero(3)));
+  s.kappa_target = s0 + (Vector(3) << -0.04, 0.06, 0.01).finished();
+  s.weights = Vector::Ones(3);
+  s.a_max = 1e-3;
+  s.d = 3;
+  s.l = 1;
+  return s;
+}
+
+Scene& scene(bool is_liver) {
+  static Scene p = pretension(), l = liver();
+  return is_liver ? l : p;
+}
+
+MpcControllerOptions options(int horizon) {
+  MpcControllerOptions o;
+  o.horizon = horizon;
+  o.discount = 0.9;
+  return o;
+}
+
+void solveBench(benchmark::State& state, bool is_liver) {
+  Scene& s = scene(is_liver);
+  MpcController controller(options(static_cast<int>(state.range(0))));
+  controller.reset(s.d, s.l, s.model->markerCount());
+  const ControlInput in = s.input();
+  for (auto _ : state) {
+    controller.reset(s.d, s.l, s.model->markerCount());  // no warm start between solves
+    benchmark::DoNotOptimize(controller.computeAction(in).data());
+  }
+  // Only the solver's own time (the Jacobian and strain gradient are in `tick`).
+  const MpcResult& r = controller.lastResult();
+  state.counters["solve_ms"] = 1e3 * r.solve_time_s;
+  state.counters["evaluations"] = r.evaluations;
+  state.counters["constraints"] = r.constraint_count;
+  state.counters["pruned"] = r.strain_rows_pruned;
+  state.counters["active"] = r.active_constraints;
+}
+
+void tickBench(benchmark::State& state, bool is_liver) {
+  Scene& s = scene(is_liver);
+  const Vector q0 = s.model->positions(), v0 = s.model->velocities();
+  MpcController controller(options(3));
+  controller.reset(s.d, s.l, s.model->markerCount());
+  Vector action = Vector::Zero(s.d * s.l);
+  int ticks = 0;
+  double solve_s = 0.0;
+  for (auto _ : state) {
+    s.model->step(action);  // the core steps the model with the applied action
+    const ControlInput in = s.input();
+    action = controller.computeAction(in);
+    solve_s += controller.lastResult().solve_time_s;
+    if (++ticks % 100 == 0) {  // back to the start: the state stays in the task's range
+      state.PauseTiming();
+      s.model->setState(q0, v0);
+      controller.reset(s.d, s.l, s.model->markerCount());
+      action.setZero();
+      state.ResumeTiming();
+    }
+  }
+  s.model->setState(q0, v0);
+  state.counters["mpc_solve_ms"] = ticks > 0 ? 1e3 * solve_s / ticks : 0.0;
+}
+
+void pretensionSolve(benchmark::State& state) {
+  solveBench(state, false);
+}
+void liverSolve(benchmark::State& state) {
+  solveBench(state, true);
+}
+void pretensionTick(benchmark::State& state) {
+  tickBench(state, false);
+}
+void liverTick(benchmark::State& state) {
+  tickBench(state, true);
+}
+
+BENCHMARK(pretensionSolve)->Arg(1)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(liverSolve)->Arg(1)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(pretensionTick)->Unit(benchmark::kMillisecond);
+BENCHMARK(liverTick)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
