@@ -139,5 +139,22 @@ TEST(MpcAngle, ReachesTheCosineWithTheLegsKept) {
   EXPECT_NEAR(largest(r.world_strain), 1.347, 0.03);  // measured 1.3469, limit 1.4
 }
 
+// Experiment 5 (Fig. 9): under det F <= 1.4 the liver's world strain never crosses the
+// limit (jacobian_transpose: 1.99, tests/configs/pipeline_outcome_test.cpp), but the limit,
+// measured on the model, stops the retraction 4 cm short (the paper reached 1 mm; see the
+// pipeline's notes). About 100 s on this host.
+TEST(MpcLiver, WorldStrainStaysUnderTheLimitButTheTargetIsNotReached) {
+  const Outcome r = runToTheEnd("liver/liver_retraction_mpc.yaml");
+  ASSERT_EQ(r.cli.status, 1) << r.cli.err;  // not achieved within max_steps
+  print("liver_retraction_mpc", r);
+  ASSERT_EQ(r.world_strain.size(), 100u);
+  EXPECT_LE(largest(r.world_strain), 1.4);  // measured 1.3790
+  EXPECT_NEAR(largest(r.world_strain), 1.379, 0.015);
+  const double rmse = r.summary["true_marker_rmse_m"].as<double>();
+  EXPECT_NEAR(rmse, 0.0424, 0.004);  // measured 42.4 mm
+  // Progress until the limit: loss 2.65e-3 -> 9.0e-4 (measured).
+  EXPECT_LT(r.summary["final_loss"].as<double>(), 0.4 * r.summary["initial_loss"].as<double>());
+}
+
 }  // namespace
 }  // namespace softafford
