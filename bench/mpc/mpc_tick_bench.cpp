@@ -77,8 +77,8 @@ struct Scene {
   }
 };
 
-Scene pretension() {
-  testing::PretensionScene p = testing::makePretensionScene(3);
+Scene pretension(bool hessian_jacobian) {
+  testing::PretensionScene p = testing::makePretensionScene(3, 10, hessian_jacobian);
   Scene s;
   s.model = std::move(p.model);
   s.features = std::make_unique<EvaluatorFunction>(testing::pretensionFeatures(p));
@@ -113,9 +113,11 @@ Scene liver() {
   return s;
 }
 
-Scene& scene(bool is_liver) {
-  static Scene p = pretension(), l = liver();
-  return is_liver ? l : p;
+enum class Which { Pretension, PretensionHessian, Liver };
+
+Scene& scene(Which which) {
+  static Scene p = pretension(false), ph = pretension(true), l = liver();
+  return which == Which::Liver ? l : which == Which::PretensionHessian ? ph : p;
 }
 
 MpcControllerOptions options(int horizon) {
@@ -125,8 +127,8 @@ MpcControllerOptions options(int horizon) {
   return o;
 }
 
-void solveBench(benchmark::State& state, bool is_liver) {
-  Scene& s = scene(is_liver);
+void solveBench(benchmark::State& state, Which which) {
+  Scene& s = scene(which);
   MpcController controller(options(static_cast<int>(state.range(0))));
   controller.reset(s.d, s.l, s.model->markerCount());
   const ControlInput in = s.input();
@@ -143,8 +145,8 @@ void solveBench(benchmark::State& state, bool is_liver) {
   state.counters["active"] = r.active_constraints;
 }
 
-void tickBench(benchmark::State& state, bool is_liver) {
-  Scene& s = scene(is_liver);
+void tickBench(benchmark::State& state, Which which) {
+  Scene& s = scene(which);
   const Vector q0 = s.model->positions(), v0 = s.model->velocities();
   MpcController controller(options(3));
   controller.reset(s.d, s.l, s.model->markerCount());
@@ -169,21 +171,26 @@ void tickBench(benchmark::State& state, bool is_liver) {
 }
 
 void pretensionSolve(benchmark::State& state) {
-  solveBench(state, false);
+  solveBench(state, Which::Pretension);
 }
 void liverSolve(benchmark::State& state) {
-  solveBench(state, true);
+  solveBench(state, Which::Liver);
 }
 void pretensionTick(benchmark::State& state) {
-  tickBench(state, false);
+  tickBench(state, Which::Pretension);
+}
+// The same with the Jacobian preconditioned by the kept Hessian factor (as the liver).
+void pretensionTickHessian(benchmark::State& state) {
+  tickBench(state, Which::PretensionHessian);
 }
 void liverTick(benchmark::State& state) {
-  tickBench(state, true);
+  tickBench(state, Which::Liver);
 }
 
 BENCHMARK(pretensionSolve)->Arg(1)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(liverSolve)->Arg(1)->Arg(3)->Arg(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(pretensionTick)->Unit(benchmark::kMillisecond);
+BENCHMARK(pretensionTickHessian)->Unit(benchmark::kMillisecond);
 BENCHMARK(liverTick)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -24,7 +24,10 @@ struct PretensionScene {
 
 /// `stretch_steps` quasi-static pushes of the contacts apart by 2e-4 m each (x), then the
 /// linearisation. Horizon h, a_max = 2e-4 m (0.02 m/s * 0.01 s), det F in [0.6, 1.4].
-inline PretensionScene makePretensionScene(int horizon, int stretch_steps = 10) {
+/// `hessian_jacobian`: the Jacobian preconditioned by the kept Hessian factor (pd's
+/// jacobian.preconditioner: hessian) instead of the PD matrix.
+inline PretensionScene makePretensionScene(int horizon, int stretch_steps = 10,
+                                           bool hessian_jacobian = false) {
   PretensionScene scene;
   Mesh mesh = makeRectangle(0.1, 0.1, 0.01);
   NodeList fixed;
@@ -32,6 +35,7 @@ inline PretensionScene makePretensionScene(int horizon, int stretch_steps = 10) 
   pd::PdSettings settings;
   settings.material.youngs_modulus = 1e4;
   settings.material.poisson_ratio = 0.4;
+  if (hessian_jacobian) settings.jacobian.preconditioner = pd::SensitivityPreconditioner::Hessian;
   scene.model = std::make_unique<pd::PdModel>(mesh, fixed, settings);
   pd::PdModel& m = *scene.model;
   m.setContacts({55, 98});
