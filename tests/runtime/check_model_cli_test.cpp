@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <string>
 
 #include "cli_runner.hpp"
 
@@ -162,23 +163,47 @@ TEST(CheckModelCli, AWrongJacobianFails) {
   EXPECT_NE(c.cli.out.find("check-model: FAILED"), std::string::npos) << c.cli.out;
 }
 
-// Every pipeline under configs/ with a model has a test above asserting its figures.
+// The top-level `model:` section of a pipeline file, as written (empty without one).
+std::string modelSection(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line, section;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("model:", 0) == 0) {
+      inside = true;
+    } else if (inside && !line.empty() && line[0] != ' ' && line[0] != '#') {
+      break;
+    }
+    if (inside) section += line + "\n";
+  }
+  return section;
+}
+
+// Every pipeline under configs/ with a model has a test above asserting its figures, or a
+// `model:` section identical to one that has (the controller pipelines of one scene, e.g.
+// paper/pretension_mpc.yaml, share pretension_jt.yaml's model; the check is of the model).
 TEST(CheckModelCli, EveryShippedPipelineWithAModelIsChecked) {
   const std::set<std::string> checked = {"paper/pretension_jt.yaml",
                                          "liver/liver_retraction_jt.yaml"};
-  int with_model = 0;
+  std::set<std::string> checked_models;
+  for (const std::string& c : checked)
+    checked_models.insert(modelSection(fs::path(PROJECT_CONFIG_DIR) / c));
+  int with_model = 0, checked_found = 0;
   for (const auto& entry : fs::recursive_directory_iterator(PROJECT_CONFIG_DIR)) {
     if (entry.path().extension() != ".yaml") continue;
-    std::ifstream in(entry.path());
-    std::string line;
-    bool model = false;
-    while (std::getline(in, line)) model = model || line.rfind("model:", 0) == 0;
-    if (!model) continue;
+    const std::string model = modelSection(entry.path());
+    if (model.empty()) continue;
     ++with_model;
     const std::string relative = fs::relative(entry.path(), PROJECT_CONFIG_DIR).string();
-    EXPECT_TRUE(checked.count(relative)) << relative << " has no check-model test here";
+    if (checked.count(relative)) {
+      ++checked_found;
+      continue;
+    }
+    EXPECT_TRUE(checked_models.count(model))
+        << relative << " has no check-model test here and a model of its own";
   }
-  EXPECT_EQ(with_model, static_cast<int>(checked.size()));
+  EXPECT_EQ(checked_found, static_cast<int>(checked.size()));
+  EXPECT_GE(with_model, checked_found);
 }
 
 }  // namespace
