@@ -52,7 +52,12 @@ limits:
   strain_limit: {measure: area_ratio, min: 0.0, max: 1.4}
 
 controller:
-  plugin: adaptive                                    # defaults: gain 1, probe, raw update
+  plugin: adaptive
+  # gain 3 instead of the default 1: this task's line-deviation mode is slow (the loop's
+  # eigenvalues spread by 150-300, see pretension_jt.yaml); measured on seed 1: gain 1 achieves
+  # it in 1375 steps, 3 in 533, 10 (setup.md) in 453, all above 1.4 (1.737, 1.738, 1.725).
+  gain: 3.0
+  initial_estimate: probe                             # J_hat measured in the first 8 steps
 
 output:
   frames_every: 0
