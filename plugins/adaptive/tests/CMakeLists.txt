@@ -20,3 +20,15 @@ target_compile_definitions(softafford_adaptive_plugin_test
                            PRIVATE ADAPTIVE_PLUGIN_DIR="$<TARGET_FILE_DIR:softafford_plugin_adaptive>")
 add_dependencies(softafford_adaptive_plugin_test softafford_plugin_adaptive)
 gtest_discover_tests(softafford_adaptive_plugin_test)
+
+# The adaptive pipelines end to end through the CLI (configs/paper/strain_limit_adaptive.yaml,
+# multi_point_2d.yaml, multi_point_3d.yaml; times in adaptive_runs_test.cpp).
+add_executable(softafford_adaptive_runs_test adaptive_runs_test.cpp
+                                             "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
+target_include_directories(softafford_adaptive_runs_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
+target_link_libraries(softafford_adaptive_runs_test PRIVATE GTest::gtest_main yaml-cpp)
+target_compile_definitions(softafford_adaptive_runs_test PRIVATE
+                           SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
+                           PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_dependencies(softafford_adaptive_runs_test softafford softafford_plugin_adaptive)
+gtest_discover_tests(softafford_adaptive_runs_test PROPERTIES TIMEOUT 600)

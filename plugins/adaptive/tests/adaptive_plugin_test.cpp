@@ -35,18 +35,19 @@ TEST(AdaptivePlugin, IsModelFreeAndNamesItsMetrics) {
   auto controller = load("plugin: adaptive\n");
   EXPECT_FALSE(controller->requiresModel());
   controller->reset(2, 2, 2);
-  EXPECT_EQ(controller->metricNames(),
-            (std::vector<std::string>{"updates", "estimate_residual_m", "clipped_contacts",
-                                      "probing"}));
+  EXPECT_EQ(controller->metricNames(), (std::vector<std::string>{"updates", "estimate_residual_m",
+                                                                 "clipped_contacts", "probing"}));
 }
 
 TEST(AdaptivePlugin, BadParametersAreErrorsAtTheirKey) {
   EXPECT_NE(errorOf("plugin: adaptive\ngain: 0\n").find("controller.gain (adaptive): expected > 0"),
             std::string::npos)
       << errorOf("plugin: adaptive\ngain: 0\n");
-  const std::string normalized = errorOf("plugin: adaptive\nupdate: normalized\nupdate_gain: 2.5\n");
-  EXPECT_NE(normalized.find("snippet.yaml:3:14: error: controller.update_gain (adaptive): expected < 2"),
-            std::string::npos)
+  const std::string normalized =
+      errorOf("plugin: adaptive\nupdate: normalized\nupdate_gain: 2.5\n");
+  EXPECT_NE(
+      normalized.find("snippet.yaml:3:14: error: controller.update_gain (adaptive): expected < 2"),
+      std::string::npos)
       << normalized;
   const std::string probe = errorOf("plugin: adaptive\ninitial_estimate: ones\nprobe_size: 1e-4\n");
   EXPECT_NE(probe.find("controller.probe_size (adaptive): applies to initial_estimate: probe only"),
@@ -91,7 +92,8 @@ LoopFigures runOn(Controller& controller, LinearPlant plant, int steps) {
   run.loss0 = 0.5 * (plant.s - plant.target).squaredNorm();
   Vector previous = Vector::Zero(4), predicted;
   for (int k = 0; k < steps; ++k) {
-    if (k > 9) run.max_prediction_error = std::max(run.max_prediction_error, (plant.s - predicted).norm());
+    if (k > 9)
+      run.max_prediction_error = std::max(run.max_prediction_error, (plant.s - predicted).norm());
     const Vector a = controller.computeAction(plant.input(k, previous));
     predicted = controller.predictedFeatures();
     EXPECT_EQ(predicted.size(), 4);

@@ -85,8 +85,8 @@ Pattern plantPattern(const std::string& config, const Vector& displacement, int 
 // pattern is 1.6-4.6 mm from the rest positions (so not the trivial target).
 TEST(PlantPattern, MultiPoint2dTargetsAreThePlantsResponse) {
   const Vector displacement = (Vector(4) << -3e-3, 2e-3, 3e-3, 4e-3).finished();
-  const Pattern p =
-      plantPattern(std::string(PROJECT_CONFIG_DIR) + "/paper/multi_point_2d.yaml", displacement, 200);
+  const Pattern p = plantPattern(std::string(PROJECT_CONFIG_DIR) + "/paper/multi_point_2d.yaml",
+                                 displacement, 200);
   ASSERT_EQ(p.listed.size(), 8);
   EXPECT_LT((p.measured - p.listed).cwiseAbs().maxCoeff(), 2e-6);
   EXPECT_GT((p.listed - stack({48, 52, 92, 96}, 2)).norm(), 1.5e-3);
@@ -102,8 +102,8 @@ namespace {
 // (3, 4, -3) mm, out of the sheet's plane too. Same bounds as in 2D.
 TEST(PlantPattern, MultiPoint3dTargetsAreThePlantsResponse) {
   const Vector displacement = (Vector(6) << -3e-3, 2e-3, 4e-3, 3e-3, 4e-3, -3e-3).finished();
-  const Pattern p =
-      plantPattern(std::string(PROJECT_CONFIG_DIR) + "/paper/multi_point_3d.yaml", displacement, 200);
+  const Pattern p = plantPattern(std::string(PROJECT_CONFIG_DIR) + "/paper/multi_point_3d.yaml",
+                                 displacement, 200);
   ASSERT_EQ(p.listed.size(), 12);
   EXPECT_LT((p.measured - p.listed).cwiseAbs().maxCoeff(), 2e-6);
   EXPECT_GT((p.listed - stack({48, 52, 92, 96}, 3)).norm(), 1.5e-3);
