@@ -92,6 +92,34 @@ TEST(CheckModelCli, PretensionAsConfigured) {
   expectStepGapNear(c, 1.09e-5, 0.133);
 }
 
+// configs/paper/multi_point_2d.yaml and multi_point_3d.yaml: the model kept for model-based
+// controllers (the adaptive one does not read it); the authors' 121-node grid with contacts
+// 66, 76, as a planar sheet and as a surface in 3D with bending. Measured: 2D J vs FD step
+// 8.9e-9, static 5.3e-9, VJP 3.5e-9; fixed-budget step 1.26e-5 m from the converged map, its
+// derivative 0.130 off. 3D: J vs FD step 2.8e-8, static 5.0e-8, VJP 1.4e-8; step gap 7.2e-6 m,
+// derivative 0.066. Bounds ~5-10x above; gaps a factor 2 either way.
+TEST(CheckModelCli, MultiPoint2dAsConfigured) {
+  const Checked c = checkModel(std::string(PROJECT_CONFIG_DIR) + "/paper/multi_point_2d.yaml");
+  expectPassedWithConvergedReference(c, 1e-8);
+  if (!c.json.IsMap()) return;
+  EXPECT_EQ(c.json["nodes"].as<int>(), 121);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 1e-7);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["static"]), 5e-8);
+  EXPECT_LT(number(c.json["vjp_rel_error"]), 3e-8);
+  expectStepGapNear(c, 1.26e-5, 0.130);
+}
+
+TEST(CheckModelCli, MultiPoint3dSurfaceAsConfigured) {
+  const Checked c = checkModel(std::string(PROJECT_CONFIG_DIR) + "/paper/multi_point_3d.yaml");
+  expectPassedWithConvergedReference(c, 1e-8);
+  if (!c.json.IsMap()) return;
+  EXPECT_EQ(c.json["nodes"].as<int>(), 121);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 2e-7);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["static"]), 3e-7);
+  EXPECT_LT(number(c.json["vjp_rel_error"]), 1e-7);
+  expectStepGapNear(c, 7.21e-6, 0.0664);
+}
+
 // configs/liver/liver_retraction_jt.yaml: 1309 nodes, 1 contact, pd defaults for step (10
 // local/global iterations to 1e-6 m, not a fixed budget: it stops at 1.6e-6 m, unconverged),
 // jacobian preconditioner hessian. Measured (31 s on a loaded 2-core host): J vs FD step
@@ -164,7 +192,8 @@ TEST(CheckModelCli, AWrongJacobianFails) {
 
 // Every pipeline under configs/ with a model has a test above asserting its figures.
 TEST(CheckModelCli, EveryShippedPipelineWithAModelIsChecked) {
-  const std::set<std::string> checked = {"paper/pretension_jt.yaml",
+  const std::set<std::string> checked = {"paper/pretension_jt.yaml", "paper/multi_point_2d.yaml",
+                                         "paper/multi_point_3d.yaml",
                                          "liver/liver_retraction_jt.yaml"};
   int with_model = 0;
   for (const auto& entry : fs::recursive_directory_iterator(PROJECT_CONFIG_DIR)) {
