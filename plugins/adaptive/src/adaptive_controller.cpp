@@ -26,12 +26,14 @@ std::shared_ptr<const ParameterSchema> adaptiveSchema() {
   auto schema = std::make_shared<ParameterSchema>();
   schema->real("gain").unit("").defaultValue(1.0).greaterThan(0.0).doc(
       "a = -gain J_hat^T dL/ds (dL/ds in m for a loss in m^2). setup.md's 10 makes the loop "
-      "unstable on the paper's tasks (a two-cycle at the action bound); 1 converges there");
-  schema->choice("update", kUpdateLaws, UpdateLaw::Raw)
-      .doc(
-          "raw: the authors' J <- J + k (ds - J a) a^T (k in 1/m^2); normalized: "
-          "J <- J + k (ds - J a) a^T / |a|^2 (k in (0, 2), 1 = Broyden's good update; "
-          "sensitive to marker noise when |a| is small, see update_min_action)");
+      "unstable where dkappa/ds J J^T Q has eigenvalues above 0.2 (multi_point_2d then ends "
+      "near the target in a cycle at the action bound); 1 converges on the shipped pipelines");
+  1 converges there ");
+      schema->choice("update", kUpdateLaws, UpdateLaw::Raw)
+          .doc(
+              "raw: the authors' J <- J + k (ds - J a) a^T (k in 1/m^2); normalized: "
+              "J <- J + k (ds - J a) a^T / |a|^2 (k in (0, 2), 1 = Broyden's good update; "
+              "sensitive to marker noise when |a| is small, see update_min_action)");
   schema->real("update_gain")
       .optional()
       .greaterThan(0.0)

@@ -14,8 +14,8 @@
 //
 // Defaults and why (the findings of README.md): initial_estimate `probe` (setup.md's `ones`
 // keeps every action on the all-ones direction and stalls), gain 1 (setup.md's 10 makes the
-// loop e' = (I - gain Jk Jk^T Q) e unstable on the paper's tasks and ends in a two-cycle at the
-// action bound); the update is setup.md's (raw, k = 1e5 /m^2).
+// loop e' = (I - gain Jk J_hat^T Q) e unstable where Jk J^T Q has eigenvalues above 0.2, as on
+// multi_point_2d: a cycle at the action bound); the update is setup.md's (raw, k = 1e5 /m^2).
 #pragma once
 
 #include <memory>
