@@ -28,12 +28,11 @@ std::shared_ptr<const ParameterSchema> adaptiveSchema() {
       "a = -gain J_hat^T dL/ds (dL/ds in m for a loss in m^2). setup.md's 10 makes the loop "
       "unstable where dkappa/ds J J^T Q has eigenvalues above 0.2 (multi_point_2d then ends "
       "near the target in a cycle at the action bound); 1 converges on the shipped pipelines");
-  1 converges there ");
-      schema->choice("update", kUpdateLaws, UpdateLaw::Raw)
-          .doc(
-              "raw: the authors' J <- J + k (ds - J a) a^T (k in 1/m^2); normalized: "
-              "J <- J + k (ds - J a) a^T / |a|^2 (k in (0, 2), 1 = Broyden's good update; "
-              "sensitive to marker noise when |a| is small, see update_min_action)");
+  schema->choice("update", kUpdateLaws, UpdateLaw::Raw)
+      .doc(
+          "raw: the authors' J <- J + k (ds - J a) a^T (k in 1/m^2); normalized: "
+          "J <- J + k (ds - J a) a^T / |a|^2 (k in (0, 2), 1 = Broyden's good update; "
+          "sensitive to marker noise when |a| is small, see update_min_action)");
   schema->real("update_gain")
       .optional()
       .greaterThan(0.0)
@@ -108,6 +107,7 @@ void AdaptiveController::reset(int dimension, int contact_count, int marker_coun
   baseline_ = AdaptiveBaseline(settings_);
   baseline_.reset(dimension, contact_count, marker_count);
   predicted_.resize(0);
+  previous_markers_valid_ = true;
   metrics_.assign(metricNames().size(), std::numeric_limits<double>::quiet_NaN());
   status_.clear();
 }
@@ -123,8 +123,14 @@ Vector AdaptiveController::computeAction(const ControlInput& input) {
   AdaptiveBaseline::Step step;
   try {
     baseline_.setMaxActionNorm(bound);
-    step = baseline_.step(input.markers, input.previous_action, input.kappa, input.dkappa_ds,
-                          input.lossGradientMarkers());
+    // A marker not seen now or at the last step holds an old position: its motion is not
+    // the plant's, so that step gives no update (an empty previous action).
+    bool all_valid = true;
+    for (bool valid : input.marker_valid) all_valid = all_valid && valid;
+    const bool motion_valid = all_valid && previous_markers_valid_;
+    previous_markers_valid_ = all_valid;
+    step = baseline_.step(input.markers, motion_valid ? input.previous_action : Vector(),
+                          input.kappa, input.dkappa_ds, input.lossGradientMarkers());
   } catch (const std::invalid_argument& e) {
     throw RuntimeFault(e.what());
   }

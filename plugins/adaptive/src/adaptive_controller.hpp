@@ -8,6 +8,9 @@
 // requiresModel() is false: it never reads ControlInput::model, so a pipeline may omit
 // `model:` (contacts and markers then come from the world's index_mesh).
 // predictedFeatures() = kappa + dkappa/ds J_hat a (the paper's feature tracking error).
+// A step whose markers were not all valid (now or at the previous step) gives no update of
+// J_hat; a probe whose response is lost that way leaves its column at zero (the raw update
+// then learns it slowly).
 // Metrics (log.csv `controller.NAME`): updates (J_hat updates so far), estimate_residual_m
 // (|ds - J_hat a| of the last motion, m, before its update), clipped_contacts, probing (1
 // during the probing phase).
@@ -64,6 +67,7 @@ class AdaptiveController : public Controller {
   Vector predicted_;
   std::vector<double> metrics_;
   std::string status_;
+  bool previous_markers_valid_ = true;
 };
 
 }  // namespace softafford::adaptive

@@ -155,5 +155,36 @@ TEST(AdaptivePlugin, ProbeConvergesWhereSetupMdsOnesStall) {
               good.loss0, good.loss, good.max_prediction_error, bad.loss / bad.loss0);
 }
 
+// A frame with an invalid marker (held at its last position) gives no update, neither at that
+// step nor at the next (whose motion starts from the held value).
+TEST(AdaptivePlugin, MotionOfAnInvalidMarkerIsNotLearned) {
+  auto controller = load("plugin: adaptive\ninitial_estimate: identity\n");
+  LinearPlant plant;
+  controller->reset(2, 2, 2);
+  auto input = [&](int k, const Vector& previous, bool valid) {
+    return softafford::testing::ControlInputBuilder(2, 2)
+        .step(k)
+        .markers(plant.s)
+        .markerValid({true, valid})
+        .features(plant.s, plant.target, Vector::Ones(4), Matrix::Identity(4, 4))
+        .previousAction(previous)
+        .maxActionNorm(2e-4)
+        .build();
+  };
+  Vector a = controller->computeAction(input(0, Vector::Zero(4), true));
+  plant.s += plant.J * a;
+  a = controller->computeAction(input(1, a, true));
+  EXPECT_EQ(controller->lastMetrics()[0], 1.0);  // one update
+  plant.s += plant.J * a;
+  a = controller->computeAction(input(2, a, false));
+  EXPECT_EQ(controller->lastMetrics()[0], 1.0);
+  plant.s += plant.J * a;
+  a = controller->computeAction(input(3, a, true));
+  EXPECT_EQ(controller->lastMetrics()[0], 1.0);
+  plant.s += plant.J * a;
+  controller->computeAction(input(4, a, true));
+  EXPECT_EQ(controller->lastMetrics()[0], 2.0);
+}
+
 }  // namespace
 }  // namespace softafford::adaptive
