@@ -13,4 +13,11 @@ ConfigError anchoredAt(const ConfigError& error, const Value& at) {
   return ConfigError(std::move(diagnostics));
 }
 
+ConfigError fileError(const std::string& file, const std::string& message) {
+  Diagnostic d;
+  d.location.file = file;
+  d.message = message;
+  return ConfigError(d);
+}
+
 }  // namespace softafford::core

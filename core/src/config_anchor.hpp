@@ -2,6 +2,7 @@
 // setContacts(), a nested schema default) are anchored at the section being built.
 #pragma once
 
+#include <string>
 #include <utility>
 
 #include "softafford/config_error.hpp"
@@ -12,6 +13,9 @@ namespace softafford::core {
 /// `error` with every diagnostic that has no line anchored at `at` (its location, and its
 /// key path when the diagnostic has none).
 ConfigError anchoredAt(const ConfigError& error, const Value& at);
+
+/// An error about a whole file or directory (no line to point at): `FILE: error: message`.
+ConfigError fileError(const std::string& file, const std::string& message);
 
 /// Runs `body`; a ConfigError from it is rethrown anchored at `at`.
 template <class Body>

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "config_anchor.hpp"
 #include "softafford/config_error.hpp"
 
 extern char** environ;
@@ -17,13 +18,6 @@ namespace fs = std::filesystem;
 
 namespace softafford::core {
 namespace {
-
-ConfigError plotError(const std::string& where, const std::string& message) {
-  Diagnostic d;
-  d.location.file = where;
-  d.message = message;
-  return ConfigError(d);
-}
 
 /// Runs argv[0] with argv (no shell), the child's stdout and stderr the caller's; its exit
 /// status (128 + signal when killed).
@@ -81,7 +75,7 @@ int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_di
     try {
       runs.push_back(readRunRecord(dir));
       if (!runs.back().has_log)
-        throw plotError((fs::path(dir) / "log.csv").string(),
+        throw fileError((fs::path(dir) / "log.csv").string(),
                         "expected log.csv in the run directory: not found (a run with "
                         "`output: {log: false}` writes none)");
     } catch (const ConfigError& e) {
@@ -92,18 +86,18 @@ int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_di
 
   const std::string python = plotInterpreter();
   if (access(python.c_str(), X_OK) != 0)
-    throw plotError(python,
+    throw fileError(python,
                     "expected Debian's Python 3 with matplotlib here: not found or not "
                     "executable (apt-get install python3-matplotlib, or "
                     "scripts/install-deps; SOFTAFFORD_PYTHON names another interpreter)");
   const std::string script = plotScriptPath();
   std::error_code ec;
   if (script.empty() || !fs::is_regular_file(script, ec))
-    throw plotError(script.empty() ? "plot_runs.py" : script,
+    throw fileError(script.empty() ? "plot_runs.py" : script,
                     "expected the plot script installed with the softafford executable: not "
                     "found (reinstall, or run build/bin/softafford from its build tree)");
   fs::create_directories(out_dir, ec);
-  if (ec) throw plotError(out_dir, "cannot create the output directory: " + ec.message());
+  if (ec) throw fileError(out_dir, "cannot create the output directory: " + ec.message());
 
   // -I: isolated mode, no PYTHONPATH or user site-packages of another Python leaking in.
   std::vector<std::string> args = {python, "-I", script, "--out", out_dir};
@@ -114,7 +108,7 @@ int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_di
   }
   const int status = runProcess(args);
   if (status == 2)
-    throw plotError(python, "cannot draw: the plot script reported the error above (exit 2)");
+    throw fileError(python, "cannot draw: the plot script reported the error above (exit 2)");
   if (status != 0)
     throw RuntimeFault("the plot script " + script + " failed with exit status " +
                        std::to_string(status));

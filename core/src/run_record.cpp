@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "config_anchor.hpp"
 #include "softafford/value.hpp"
 #include "yaml_value.hpp"
 
@@ -9,13 +10,6 @@ namespace fs = std::filesystem;
 
 namespace softafford::core {
 namespace {
-
-ConfigError fileError(const std::string& file, const std::string& message) {
-  Diagnostic d;
-  d.location.file = file;
-  d.message = message;
-  return ConfigError(d);
-}
 
 /// A number, or empty for null / absent; any other type is an error at the value.
 std::optional<double> optionalNumber(const Value& map, const std::string& key) {
