@@ -7,11 +7,20 @@
 # plugins/adaptive/tests/plant_pattern_test.cpp rebuilds this world, applies that
 # displacement and checks these numbers). The controller does not know the displacement.
 #
-# The controller section is the only part to swap to compare controllers (the `model:` is
-# there for model-based ones; `adaptive` never reads it). Seeds: `--set seed=N` changes the
-# marker noise. Plant and model as configs/paper/pretension_jt.yaml.
+# The controller is a choice section (docs/pipeline-choices.md): `mpc` (default) and the
+# `adaptive` baseline, with the action bound in `limits:` shared; swap with
+# `--set controller.use=adaptive` (the `model:` is for mpc; `adaptive` never reads it). Seeds:
+# `--set seed=N` changes the marker noise. Plant and model as configs/paper/pretension_jt.yaml.
+#
+# Tuning of mpc: horizon 3, discount 0.9, SLSQP, static Jacobian (horizon 1 and 5 give the same
+# tracking error within 1 %; `jacobian: step` does not converge on the 3D sheet).
+# Measured, seeds 1-5 (plugins/mpc/tests/multi_point_comparison_test.cpp):
+#   mpc       27-28 steps, final loss 3.3e-10..1.0e-9, tracking_error_mean 4.20..4.52e-5 m
+#   adaptive  54-59 steps, final loss 4.4e-9..9.0e-9,  tracking_error_mean 5.61..5.96e-5 m
+#   Welch (softafford compare MPC --vs ADAPTIVE): t = -16.8, df = 7.9, p = 1.7e-7.
 #
 #   softafford run configs/paper/multi_point_2d.yaml --set seed=2
+#   softafford run configs/paper/multi_point_2d.yaml --set seed=2 --set controller.use=adaptive
 name: multi_point_2d
 seed: 1
 dt: 0.01
@@ -57,7 +66,15 @@ limits:
   max_action_norm: 2.0e-4                             # m per contact per step (0.02 m/s)
 
 controller:
-  plugin: adaptive
+  use: mpc
+  mpc:
+    plugin: mpc
+    horizon: 3
+    discount: 0.9
+    algorithm: LD_SLSQP
+    jacobian: static
+  adaptive:
+    plugin: adaptive                                  # defaults: initial_estimate probe, gain 1
 
 output:
   frames_every: 0

@@ -8,12 +8,21 @@
 # plugins/adaptive/tests/plant_pattern_test.cpp rebuilds this world, applies that
 # displacement and checks these numbers). The controller does not know the displacement.
 #
-# The controller section is the only part to swap to compare controllers (the `model:`, the
-# authors' 121-node grid as a surface, is there for model-based ones; `adaptive` never reads
-# it). Seeds: `--set seed=N` changes the marker noise. Plant: 441 nodes, E = 1.2e4 Pa vs the
-# model's 1e4, 0.1 kg, 10 um noise.
+# The controller is a choice section (docs/pipeline-choices.md): `mpc` (default) and the
+# `adaptive` baseline, with the action bound in `limits:` shared; swap with
+# `--set controller.use=adaptive` (the `model:`, the authors' 121-node grid as a surface, is
+# for mpc; `adaptive` never reads it). Seeds: `--set seed=N` changes the marker noise. Plant:
+# 441 nodes, E = 1.2e4 Pa vs the model's 1e4, 0.1 kg, 10 um noise.
+#
+# Tuning of mpc: as multi_point_2d.yaml (horizon 3, discount 0.9, SLSQP, static Jacobian).
+# Measured, seeds 1-5 (plugins/mpc/tests/multi_point_comparison_test.cpp):
+#   mpc       33 steps each, final loss 5.5e-10..1.2e-9, tracking_error_mean 5.02..5.38e-5 m
+#   adaptive  46-177 steps, final loss 5.8e-9..1.5e-8, tracking_error_mean 7.13..9.75e-5 m
+#   Welch: t = -7.45, df = 4.15, p = 1.5e-3 (the paper's p < 1e-3 is not reached: the
+#   adaptive group's spread, seed 4's 177-step run, dominates; mpc is at the noise floor).
 #
 #   softafford run configs/paper/multi_point_3d.yaml --set seed=2
+#   softafford run configs/paper/multi_point_3d.yaml --set seed=2 --set controller.use=adaptive
 name: multi_point_3d
 seed: 1
 dt: 0.01
@@ -60,7 +69,15 @@ limits:
   max_action_norm: 2.0e-4                             # m per contact per step (0.02 m/s)
 
 controller:
-  plugin: adaptive
+  use: mpc
+  mpc:
+    plugin: mpc
+    horizon: 3
+    discount: 0.9
+    algorithm: LD_SLSQP
+    jacobian: static
+  adaptive:
+    plugin: adaptive                                  # defaults: initial_estimate probe, gain 1
 
 output:
   frames_every: 0

@@ -21,8 +21,9 @@ target_compile_definitions(softafford_adaptive_plugin_test
 add_dependencies(softafford_adaptive_plugin_test softafford_plugin_adaptive)
 gtest_discover_tests(softafford_adaptive_plugin_test)
 
-# The adaptive pipelines end to end through the CLI (configs/paper/strain_limit_adaptive.yaml,
-# multi_point_2d.yaml, multi_point_3d.yaml; times in adaptive_runs_test.cpp).
+# The adaptive pipelines end to end through the CLI (configs/paper/strain_limit_adaptive.yaml and
+# the negative control on multi_point_2d.yaml; the multi-point five-seed runs are in
+# plugins/mpc/tests/multi_point_comparison_test.cpp).
 add_executable(softafford_adaptive_runs_test adaptive_runs_test.cpp
                                              "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
 target_include_directories(softafford_adaptive_runs_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
@@ -30,5 +31,5 @@ target_link_libraries(softafford_adaptive_runs_test PRIVATE GTest::gtest_main ya
 target_compile_definitions(softafford_adaptive_runs_test PRIVATE
                            SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
                            PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
-add_dependencies(softafford_adaptive_runs_test softafford softafford_plugin_adaptive)
+add_dependencies(softafford_adaptive_runs_test softafford softafford_plugin_adaptive softafford_plugin_mpc)
 gtest_discover_tests(softafford_adaptive_runs_test PROPERTIES TIMEOUT 600)

@@ -51,50 +51,19 @@ TEST(AdaptiveRuns, StrainLimitIsExceededByTheAdaptiveLaw) {
   EXPECT_NEAR(at(r.summary, "max_strain"), 1.738, 0.03);
 }
 
-struct SeedFigures {
-  int min_steps, max_steps;
-  double strain_low, strain_high;
-};
-
-void expectConvergesForFiveSeeds(const std::string& config, const SeedFigures& f) {
-  for (int seed = 1; seed <= 5; ++seed) {
-    const Outcome r = run(config, seed);
-    ASSERT_EQ(r.cli.status, 0) << "seed " << seed << ": " << r.cli.err;
-    EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "feature_error_below") << seed;
-    const int steps = r.summary["steps"].as<int>();
-    EXPECT_GE(steps, f.min_steps) << seed;
-    EXPECT_LE(steps, f.max_steps) << seed;
-    // Every marker coordinate within 0.1 mm (stop criterion, noisy markers); the true markers'
-    // RMSE too: measured 4.7e-5 to 8.7e-5 m over both sheets; bound 1e-4 m.
-    EXPECT_LT(at(r.summary, "true_marker_rmse_m"), 1e-4) << seed;
-    EXPECT_LT(at(r.summary, "final_loss"), 2e-8) << seed;
-    EXPECT_GT(at(r.summary, "max_strain"), f.strain_low) << seed;
-    EXPECT_LT(at(r.summary, "max_strain"), f.strain_high) << seed;
-  }
-}
-
-// 2D sheet, kappa in R^8, defaults (probe, gain 1, raw update). Measured, seeds 1-5: 54, 58,
-// 59, 54, 59 steps (8 of them probes); final loss 4.4e-9 to 9.0e-9; max area ratio 1.128 to
-// 1.132. Bounds: 40-90 steps, strain 1.10-1.16.
-TEST(AdaptiveRuns, MultiPoint2dConvergesForFiveSeeds) {
-  expectConvergesForFiveSeeds("paper/multi_point_2d.yaml", {40, 90, 1.10, 1.16});
-}
-
-// 3D sheet (surface with bending), kappa in R^12. Measured, seeds 1-5: 48, 53, 46, 177, 53
-// steps (12 probes; seed 4 creeps along its last 0.1 mm); final loss 5.8e-9 to 1.5e-8; max
-// area ratio 1.093 to 1.100. Bounds: 35-260 steps, strain 1.07-1.12.
-TEST(AdaptiveRuns, MultiPoint3dConvergesForFiveSeeds) {
-  expectConvergesForFiveSeeds("paper/multi_point_3d.yaml", {35, 260, 1.07, 1.12});
-}
+// The multi-point pipelines (experiment 4) under adaptive and under mpc, 5 seeds each, run in
+// plugins/mpc/tests/multi_point_comparison_test.cpp (ctest configs.run.multi_point.*).
 
 // Negative control: setup.md's own settings (J_hat = ones, gain 10) on the 2D multi-point
 // task do not converge (the actions stay on the all-ones direction). Measured after 300
 // steps: marker RMSE 8.8e-4 m (1000 steps: 8.8e-4 m as well); bound above 5e-4 m.
 TEST(AdaptiveRuns, SetupMdsInitialEstimateStallsOnMultiPoint) {
-  const Outcome r = run("paper/multi_point_2d.yaml", 1,
-                        {"--set", "controller.initial_estimate=ones", "--set", "controller.gain=10",
-                         "--set", "max_steps=300"});
+  const Outcome r =
+      run("paper/multi_point_2d.yaml", 1,
+          {"--set", "controller.use=adaptive", "--set", "controller.adaptive.initial_estimate=ones",
+           "--set", "controller.adaptive.gain=10", "--set", "max_steps=300"});
   EXPECT_EQ(r.cli.status, 1) << r.cli.err;
+  EXPECT_EQ(r.summary["plugins"]["controller"].as<std::string>(), "adaptive");
   EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "max_steps");
   EXPECT_GT(at(r.summary, "true_marker_rmse_m"), 5e-4);
 }

@@ -33,3 +33,17 @@ add_dependencies(mpc_pipeline_outcome_test softafford softafford_plugin_mpc soft
                  softafford_plugin_sim_tissue softafford_plugin_distance softafford_plugin_angle
                  softafford_plugin_multi_point)
 gtest_discover_tests(mpc_pipeline_outcome_test TEST_PREFIX "configs.run.mpc." PROPERTIES TIMEOUT 900)
+
+# Experiment 4: the multi-point pipelines under mpc and under adaptive, 5 seeds each, and
+# softafford compare's Welch test of the tracking error (configs.run.multi_point.*).
+add_executable(multi_point_comparison_test multi_point_comparison_test.cpp
+               "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
+target_include_directories(multi_point_comparison_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
+target_link_libraries(multi_point_comparison_test PRIVATE GTest::gtest_main yaml-cpp)
+target_compile_definitions(multi_point_comparison_test PRIVATE
+                           SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
+                           PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
+add_dependencies(multi_point_comparison_test softafford softafford_plugin_mpc softafford_plugin_pd
+                 softafford_plugin_sim_tissue softafford_plugin_multi_point softafford_plugin_adaptive)
+gtest_discover_tests(multi_point_comparison_test TEST_PREFIX "configs.run.multi_point."
+                     PROPERTIES TIMEOUT 900)
