@@ -23,6 +23,13 @@ FakeUrOptions atRest(int protective_after = -1) {
   return o;
 }
 
+/// Waits (at most 10 s) until the fake has read the stop the run sent it: the CLI may exit
+/// before the fake's thread has parsed the last bytes on its socket (seen on a loaded
+/// machine). Every command sent before the stop has been read by then too.
+bool stopArrived(const FakeUrController& arm) {
+  return arm.waitFor([&] { return arm.armStop().has_value(); }, 10.0);
+}
+
 std::vector<std::string> runArgs(const FakeUrController& a, const FakeUrController& b,
                                  const std::string& out) {
   return {"run",
@@ -62,13 +69,13 @@ TEST(UrRun, AProtectiveStopEndsTheRunWithStatus3AndEveryArmStopped) {
       << reason;
   const int steps = summary["steps"].as<int>();
   EXPECT_GE(steps, 20);  // the stop came with arm 0's 20th command
+  ASSERT_TRUE(stopArrived(arm0));
+  ASSERT_TRUE(stopArrived(arm1));
   // Nothing lost: one log row per completed step, and each arm got exactly those commands.
   EXPECT_EQ(test::lineCount(out + "/log.csv"), steps + 1);
   EXPECT_EQ(followUpdates(arm0), steps);
   EXPECT_EQ(followUpdates(arm1), steps);
-  ASSERT_TRUE(arm0.armStop());
   EXPECT_EQ(arm0.armStop()->reason, "protective stop");
-  ASSERT_TRUE(arm1.armStop());
   EXPECT_EQ(arm1.armStop()->reason, "stop command");  // the core stopped the other arm
   // Arm 1 moved 0.5 mm along its base +y per step and stopped there.
   EXPECT_NEAR(arm1.pose()[1], -0.2 + 0.0005 * steps, 1e-12);
@@ -91,7 +98,7 @@ TEST(UrRun, SigintStopsBothFakeArms) {
   EXPECT_EQ(test::readJson(out + "/summary.json")["stop_reason"].as<std::string>(), "interrupted");
   for (const FakeUrController* arm : {&arm0, &arm1}) {
     const double signal_time = arm == &arm0 ? signal_time0 : signal_time1;
-    ASSERT_TRUE(arm->armStop());
+    ASSERT_TRUE(stopArrived(*arm));
     EXPECT_EQ(arm->armStop()->reason, "stop command");
     EXPECT_GE(arm->armStop()->time, signal_time);
     // Stopped where the last follow command put it; nothing moved it after the stop.
@@ -129,9 +136,9 @@ TEST(UrRun, ALostConnectionEndsTheRunWithStatus3AndNothingLost) {
   const int steps = summary["steps"].as<int>();
   EXPECT_GE(steps, 10);
   EXPECT_EQ(test::lineCount(out + "/log.csv"), steps + 1);
+  ASSERT_TRUE(stopArrived(arm0));
   // Arm 0 is commanded before arm 1 in each step: it also got the failing step's command.
   EXPECT_EQ(followUpdates(arm0), steps + 1);
-  ASSERT_TRUE(arm0.armStop());
   EXPECT_EQ(arm0.armStop()->reason, "stop command");
 }
 
