@@ -30,31 +30,9 @@ namespace {
 using namespace softafford;
 using namespace softafford::mpc;
 
-// A FeatureEvaluator as the SDK's FeatureFunction (what the core hands the controller).
-class EvaluatorFunction : public FeatureFunction {
- public:
-  explicit EvaluatorFunction(FunctionFeatures f) : f_(std::move(f)) {}
-  int size() const override { return f_.size(); }
-  Vector value(const Vector& s) const override {
-    Vector k;
-    Matrix j;
-    f_.evaluate(s, k, j);
-    return k;
-  }
-  Matrix jacobian(const Vector& s) const override {
-    Vector k;
-    Matrix j;
-    f_.evaluate(s, k, j);
-    return j;
-  }
-
- private:
-  FunctionFeatures f_;
-};
-
 struct Scene {
   std::unique_ptr<pd::PdModel> model;
-  std::unique_ptr<EvaluatorFunction> features;
+  std::unique_ptr<FunctionFeatures> features;
   Vector kappa_target, weights;
   double a_max = 0.0;
   int d = 2, l = 0;
@@ -81,7 +59,7 @@ Scene pretension(bool hessian_jacobian) {
   testing::PretensionScene p = testing::makePretensionScene(3, 10, hessian_jacobian);
   Scene s;
   s.model = std::move(p.model);
-  s.features = std::make_unique<EvaluatorFunction>(testing::pretensionFeatures(p));
+  s.features = std::make_unique<FunctionFeatures>(testing::pretensionFeatures(p));
   s.kappa_target = p.problem.kappa_target;
   s.weights = p.problem.weights;
   s.a_max = 2e-4;
@@ -103,7 +81,7 @@ Scene liver() {
   s.model->setContacts({1290});
   s.model->setMarkers({EmbeddedPoint{{1306}, {1.0}}});
   const Vector s0 = s.model->markerPositions();
-  s.features = std::make_unique<EvaluatorFunction>(
+  s.features = std::make_unique<FunctionFeatures>(
       testing::linearFeatures(Matrix::Identity(3, 3), Vector::Zero(3)));
   s.kappa_target = s0 + (Vector(3) << -0.04, 0.06, 0.01).finished();
   s.weights = Vector::Ones(3);

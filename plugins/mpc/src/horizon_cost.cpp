@@ -6,7 +6,7 @@
 
 namespace softafford::mpc {
 
-HorizonCost::HorizonCost(const MpcProblem& problem, const FeatureEvaluator& features)
+HorizonCost::HorizonCost(const MpcProblem& problem, const FeatureFunction& features)
     : p_(problem), features_(features) {}
 
 double HorizonCost::loss(const Vector& kappa) const {
@@ -34,7 +34,8 @@ double HorizonCost::evaluate(const Vector& x, Vector* gradient) const {
   // g_i = alpha^i M^T dL/ds(s_{i+1}); dC/da_j is the sum of g_i over i >= j.
   Matrix g(n_a, p_.horizon);
   for (int i = 0; i < p_.horizon; ++i, weight *= p_.discount) {
-    features_.evaluate(s.col(i), kappa, dkappa_ds);
+    kappa = features_.value(s.col(i));
+    dkappa_ds = features_.jacobian(s.col(i));
     if (kappa.size() != p_.kappa_target.size() || dkappa_ds.rows() != kappa.size() ||
         dkappa_ds.cols() != s.rows() || !kappa.allFinite() || !dkappa_ds.allFinite())
       throw RuntimeFault(
@@ -59,9 +60,7 @@ double HorizonCost::evaluate(const Vector& x, Vector* gradient) const {
 }
 
 double HorizonCost::curvatureScale() const {
-  Vector kappa;
-  Matrix dkappa_ds;
-  features_.evaluate(p_.markers, kappa, dkappa_ds);
+  const Matrix dkappa_ds = features_.jacobian(p_.markers);
   if (dkappa_ds.rows() != p_.weights.size() || dkappa_ds.cols() != p_.markers.size())
     throw RuntimeFault("mpc: the features' Jacobian has the wrong size at the measured markers");
   const Matrix km = dkappa_ds * p_.marker_jacobian;  // o x (d*l)

@@ -3,12 +3,12 @@
 //   s_{i+1} = s_0 + M (a_0 + ... + a_i),   C(x) = sum_{i=0}^{h-1} alpha^i L(kappa(s_{i+1}))
 //   dC/da_j = sum_{i >= j} alpha^i M^T dkappa/ds(s_{i+1})^T Q (kappa(s_{i+1}) - kappa*)
 //
-// The features are evaluated at every predicted marker vector through the FeatureEvaluator, so
+// The features are evaluated at every predicted marker vector through the FeatureFunction, so
 // the gradient is exact for the linear prediction with nonlinear features (no Gauss-Newton or
 // finite-difference approximation). x in m (h*d*l), C in the loss's units.
 #pragma once
 
-#include "feature_evaluator.hpp"
+#include "function_features.hpp"
 #include "mpc_problem.hpp"
 
 namespace softafford::mpc {
@@ -16,7 +16,7 @@ namespace softafford::mpc {
 class HorizonCost {
  public:
   /// Keeps references: `problem` and `features` must outlive the object.
-  HorizonCost(const MpcProblem& problem, const FeatureEvaluator& features);
+  HorizonCost(const MpcProblem& problem, const FeatureFunction& features);
 
   /// C(x); if `gradient` is not null it receives dC/dx (h*d*l).
   double evaluate(const Vector& x, Vector* gradient) const;
@@ -30,7 +30,7 @@ class HorizonCost {
 
  private:
   const MpcProblem& p_;
-  const FeatureEvaluator& features_;
+  const FeatureFunction& features_;
 };
 
 }  // namespace softafford::mpc

@@ -6,7 +6,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "pipeline_features.hpp"
 #include "softafford/config_error.hpp"
 #include "strain_rows.hpp"
 
@@ -126,9 +125,8 @@ Vector MpcController::computeAction(const ControlInput& input) {
   if (metrics_.size() != metricNames().size())
     metrics_.assign(metricNames().size(), std::numeric_limits<double>::quiet_NaN());
   const MpcProblem problem = buildProblem(input);
-  const PipelineFeatures features(*input.features);
   try {
-    last_ = solver_.solve(problem, features);
+    last_ = solver_.solve(problem, *input.features);
   } catch (const std::invalid_argument& e) {
     throw fault(std::string("inconsistent problem: ") + e.what());
   }

@@ -9,7 +9,7 @@
 // with J = dq/da the model's deformation Jacobian and Phi its marker matrix (eq. 8: the
 // linearised model is held fixed over the horizon).
 // Cost: C(x) = sum_{i=0}^{h-1} alpha^i L(kappa(s_{i+1})), L = 1/2 (kappa - kappa*)^T Q
-// (kappa - kappa*), Q = diag(weights) (eq. 7), kappa evaluated by a FeatureEvaluator.
+// (kappa - kappa*), Q = diag(weights) (eq. 7), kappa evaluated by a FeatureFunction.
 // Constraints, for every step i = 0..h-1:
 //   ||a_i,c||_2 <= a_max                                   every contact c (eq. 6)
 //   n^T a_i,c <= b                                         each HalfSpace of contact c

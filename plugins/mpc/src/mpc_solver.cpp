@@ -40,7 +40,7 @@ std::string resultName(nlopt_result r) {
 
 // The main problem in scaled variables, with the best feasible iterate seen.
 struct Scaled {
-  Scaled(const MpcProblem& problem, const FeatureEvaluator& features, bool prune)
+  Scaled(const MpcProblem& problem, const FeatureFunction& features, bool prune)
       : p(problem), cost(problem, features), constraints(problem, prune) {}
   const MpcProblem& p;
   HorizonCost cost;
@@ -165,15 +165,14 @@ void worstConstraints(unsigned m, double* values, unsigned n, const double* v, d
 }
 
 // Fills the prediction and bookkeeping of `result` from the plan x (m).
-void finish(const MpcProblem& p, const FeatureEvaluator& features, const HorizonCost& cost,
+void finish(const MpcProblem& p, const FeatureFunction& features, const HorizonCost& cost,
             const ScaledConstraints& constraints, const MpcSettings& settings, const Vector& x,
             MpcResult& result) {
   const Index n_a = p.actionSize();
   result.actions = x;
   result.first_action = x.head(n_a);
   result.predicted_markers = p.markers + p.marker_jacobian * result.first_action;
-  Matrix dkappa_ds;
-  features.evaluate(result.predicted_markers, result.predicted_kappa, dkappa_ds);
+  result.predicted_kappa = features.value(result.predicted_markers);
   result.cost = cost.evaluate(x, nullptr);
   result.initial_cost = cost.evaluate(Vector::Zero(x.size()), nullptr);
   const Vector u = x / p.max_action_norm;
@@ -189,7 +188,7 @@ void finish(const MpcProblem& p, const FeatureEvaluator& features, const Horizon
   }
 }
 
-MpcResult solveInfeasibleStart(const MpcProblem& p, const FeatureEvaluator& features,
+MpcResult solveInfeasibleStart(const MpcProblem& p, const FeatureFunction& features,
                                const MpcSettings& settings) {
   const LinearStrain& s = *p.strain;
   const Index elements = s.current.size(), n_a = p.actionSize();
@@ -241,7 +240,7 @@ namespace {
 
 // The cost problem from a feasible anchor plan u_anchor (scaled, h*d*l): the zero plan
 // normally, the recovery plan of an infeasible start (see solve()).
-MpcResult solveFrom(const MpcProblem& p, const FeatureEvaluator& features,
+MpcResult solveFrom(const MpcProblem& p, const FeatureFunction& features,
                     const MpcSettings& settings_, const Vector& anchor) {
   const Index n = p.variableCount();
   Scaled s(p, features, settings_.prune_strain);
@@ -328,7 +327,7 @@ MpcResult solveFrom(const MpcProblem& p, const FeatureEvaluator& features,
 
 }  // namespace
 
-MpcResult MpcSolver::solve(const MpcProblem& p, const FeatureEvaluator& features) const {
+MpcResult MpcSolver::solve(const MpcProblem& p, const FeatureFunction& features) const {
   validate(p, features.size());
   const auto start = Clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };

@@ -27,7 +27,7 @@
 // the features fail (rethrown from inside the solver) or NLopt rejects its arguments.
 #pragma once
 
-#include "feature_evaluator.hpp"
+#include "function_features.hpp"
 #include "mpc_problem.hpp"
 
 namespace softafford::mpc {
@@ -36,7 +36,7 @@ class MpcSolver {
  public:
   explicit MpcSolver(MpcSettings settings = {}) : settings_(settings) {}
   const MpcSettings& settings() const { return settings_; }
-  MpcResult solve(const MpcProblem& problem, const FeatureEvaluator& features) const;
+  MpcResult solve(const MpcProblem& problem, const FeatureFunction& features) const;
 
  private:
   MpcSettings settings_;

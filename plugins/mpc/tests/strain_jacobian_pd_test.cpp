@@ -68,12 +68,9 @@ TEST(StrainJacobianOnPd, OneMpcStepPredictsTheModelsResponse) {
   // Apply it to the model: the one-step prediction (kappa of s0 + M a0) against the features
   // of the model's new markers, the quantity issue 10 logs as tracking_error.
   m.solveStatic(r.first_action);
-  Vector kappa;
-  Matrix unused;
-  f.evaluate(m.markerPositions(), kappa, unused);
+  const Vector kappa = f.value(m.markerPositions());
   const double tracking = (kappa - r.predicted_kappa).norm();
-  Vector kappa0;
-  f.evaluate(scene.problem.markers, kappa0, unused);
+  const Vector kappa0 = f.value(scene.problem.markers);
   const double motion = (r.predicted_kappa - kappa0).norm();
   // Measured: tracking error 2.9e-7 m for a predicted feature change of 8.1e-5 m (the
   // linearisation's error); bound 1e-6 m.

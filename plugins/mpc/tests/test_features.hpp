@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "feature_evaluator.hpp"
+#include "function_features.hpp"
 
 namespace softafford::mpc::testing {
 
