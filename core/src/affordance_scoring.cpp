@@ -13,7 +13,9 @@ AffordanceOutcome scoreAffordance(Pipeline& p, const Vector& s, const Vector& ta
   query.contact_nodes = p.contact_nodes;
   for (int j = 0; j < l; ++j) {
     query.marker_jacobians.push_back(marker_jacobian.middleCols(d * j, d));
-    query.action_sets.push_back(ActionSet{p.run.affordance_radius, {}});
+    ActionSet ball;
+    ball.radius = p.run.affordance_radius;
+    query.action_sets.push_back(ball);
   }
   query.dkappa_ds = p.features.jacobian(s);
   query.kappa = p.features.value(s);

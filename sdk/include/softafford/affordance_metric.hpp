@@ -4,17 +4,10 @@
 #include <string>
 #include <vector>
 
+#include "softafford/action_set.hpp"
 #include "softafford/types.hpp"
 
 namespace softafford {
-
-/// The displacements allowed at one contact, G(q_c): the ball ||u|| <= radius intersected
-/// with the half-spaces n_k . u <= 0 (e.g. n = [-1, 0] allows only x >= 0 on a right edge
-/// when written as -x <= 0). Vectors of size d.
-struct ActionSet {
-  double radius = 0.0;  ///< m
-  std::vector<Vector> halfspace_normals;
-};
 
 /// What a metric sees of one candidate combination psi = {contact_1..contact_l}.
 /// Sizes: d dimension, e markers, l contacts, o feature components.

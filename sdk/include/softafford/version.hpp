@@ -16,7 +16,8 @@
 // 3: ControlInput::model is a ModelQuery*; FeatureDescriptor::setReference() and target();
 //    PluginFactory::create<Interface>() (one typed virtual per kind); ControlInput::features
 //    (FeatureFunction); Controller::predictedFeatures(), metricNames(), lastMetrics().
-#define SOFTAFFORD_ABI_VERSION 3
+// 4: ActionSet (action_set.hpp) gains half-space offsets and an inward radius.
+#define SOFTAFFORD_ABI_VERSION 4
 #endif
 
 #define SOFTAFFORD_STRINGIFY_DETAIL(x) #x
