@@ -6,9 +6,11 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 namespace softafford::test {
@@ -59,7 +61,28 @@ CliResult runCli(const std::vector<std::string>& args, int timeout_s) {
   return result;
 }
 
+namespace {
+
+/// The directories freshDir() made in this process, removed at its exit (a forked CLI child
+/// execs or _exits, so it never runs this).
+class TestDirectories {
+ public:
+  void add(const std::filesystem::path& dir) { dirs_.push_back(dir); }
+  ~TestDirectories() {
+    if (std::getenv("SOFTAFFORD_KEEP_TEST_DIRS") || getpid() != owner_) return;
+    std::error_code ignored;
+    for (const auto& dir : dirs_) std::filesystem::remove_all(dir, ignored);
+  }
+
+ private:
+  pid_t owner_ = getpid();
+  std::vector<std::filesystem::path> dirs_;
+};
+
+}  // namespace
+
 std::string freshDir(const std::string& name) {
+  static TestDirectories made;
   static int counter = 0;
   const char* tmp = std::getenv("TMPDIR");
   std::filesystem::path dir =
@@ -67,6 +90,7 @@ std::string freshDir(const std::string& name) {
                                                    "-" + name + "-" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  made.add(dir);
   return dir.string();
 }
 

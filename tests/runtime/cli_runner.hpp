@@ -21,7 +21,8 @@ int startCli(const std::vector<std::string>& args, const std::string& out_path,
              const std::string& err_path);
 /// Waits for `pid` at most `timeout_s` (then SIGKILLs it); its exit status (128 + signal).
 int waitCli(int pid, int timeout_s);
-/// A fresh empty directory under the test temp dir.
+/// A fresh empty directory under the test temp dir ($TMPDIR or /tmp). Removed when the test
+/// process exits, unless SOFTAFFORD_KEEP_TEST_DIRS is set (to look at a failed test's files).
 std::string freshDir(const std::string& name);
 std::string readFile(const std::string& path);
 void writeFile(const std::string& path, const std::string& text);
