@@ -9,6 +9,7 @@ add_library(softafford_pd_impl STATIC
   src/pd_model.cpp
   src/pd_sensitivity.cpp
   src/pd_settings.cpp
+  src/pd_settle.cpp
   src/pd_strain.cpp
   src/pd_system.cpp
   src/rotation_kernels.cpp

@@ -77,10 +77,11 @@ void PdModel::setContacts(const NodeList& nodes) {
   contacts_ = nodes;
   clearWarmStart();
   for (HessianPreconditioner& h : hessian_preconditioner_) h.clear();  // new pattern of H_ff
+  if (settings_.settle) settle();
 }
 
 void PdModel::reset() {
-  q_ = mesh_.rest;
+  q_ = initialPositions();
   v_ = Vector::Zero(q_.size());
   trace_.clear();
 }

@@ -74,9 +74,16 @@ class PdModel : public DeformationModel {
   const PdSettings& settings() const { return settings_; }
   PdSettings& mutableSettings() { return settings_; }
   PdSystem& system() { return *system_; }
+  /// The state reset() returns to: the rest mesh, or with `settle: true` the static
+  /// equilibrium under gravity of the last setContacts() (pd_settle.cpp).
+  const Vector& initialPositions() const { return settled_.size() ? settled_ : mesh_.rest; }
 
  private:
   void initialise();
+  /// `settle: true`: from the rest mesh, solves static equilibrium under gravity with fixed
+  /// nodes at rest and the contacts held at their rest positions; keeps it as the initial
+  /// state (reset()). Throws RuntimeFault if the static solve does not converge.
+  void settle();
   Eigen::MatrixXd stateMatrix(const Vector& q) const;
   Vector stateVector(const Eigen::MatrixXd& X) const;
   void checkAction(const Vector& action, const char* what) const;
@@ -107,6 +114,7 @@ class PdModel : public DeformationModel {
   MeshConstraints built_;
   std::unique_ptr<PdSystem> system_;
   Vector q_, v_;
+  Vector settled_;  ///< the settled initial state (empty: the rest mesh)
   std::vector<double> trace_;
   bool record_trace_ = false;
   std::vector<std::unique_ptr<CholmodFactor::Workspace>> workspaces_;

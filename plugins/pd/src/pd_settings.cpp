@@ -166,6 +166,10 @@ std::shared_ptr<const ParameterSchema> pdSchema() {
     s->section("jacobian", jacobianSchema()).doc("sensitivity (Jacobian, VJP) solver");
     s->integer("threads").defaultValue(1).min(1).max(256).doc(
         "threads for local projections, Hessian assembly and Jacobian columns");
+    s->boolean("settle").defaultValue(false).doc(
+        "start from the static equilibrium under `gravity` (fixed nodes at rest, contacts held "
+        "at their rest positions, solved with `static` when the contacts are set) instead of "
+        "the rest mesh; reset() returns to it. The strain reference stays the rest mesh");
     return s;
   }();
   return schema;
@@ -221,6 +225,7 @@ PdSettings parseSettings(const Value& params, const PluginContext& context, int 
   s.jacobian.max_iterations = static_cast<int>(jac.getInt("max_iterations"));
 
   s.threads = static_cast<int>(params.getInt("threads"));
+  s.settle = params.getBool("settle");
   return s;
 }
 

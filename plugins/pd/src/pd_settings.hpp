@@ -57,6 +57,8 @@ struct PdSettings {
   IterationSettings statics{ForwardSolver::Newton, 100, 1e-10, SensitivityPreconditioner::Hessian};
   SensitivitySettings jacobian;
   int threads = 1;
+  /// Start from the static equilibrium under gravity (contacts held at rest), not the rest mesh.
+  bool settle = false;
 };
 
 /// The plugin's schema (mesh: meshSchema(), fixed: NodeSet, material, solver settings).

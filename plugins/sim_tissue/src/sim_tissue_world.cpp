@@ -157,6 +157,9 @@ void SimTissueWorld::configureContacts(int dimension, const Vector& rest_positio
     msg << "}";
   }
   model_->setContacts(world_contacts);
+  // Setting the contacts may move the state (pd's `settle: true` solves the equilibrium under
+  // gravity with the tools holding): the markers, configured before, start from it.
+  if (model_->markerCount() > 0) stream_->reset(model_->markerPositions());
   tool_rest_ = rest_positions;
   tool_offset_ = Vector::Zero(rest_positions.size());
   pending_ = Vector::Zero(rest_positions.size());
