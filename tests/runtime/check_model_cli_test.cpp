@@ -121,6 +121,22 @@ TEST(CheckModelCli, MultiPoint3dSurfaceAsConfigured) {
   expectStepGapNear(c, 7.21e-6, 0.0664);
 }
 
+// configs/paper/surface_bending_mpc.yaml: the 3D surface of multi_point_3d.yaml with gravity
+// out of its plane, settled (pd `settle: true`), contacts 113, 117. Measured: J vs FD step
+// 1.17e-8, static 4.31e-8, VJP 1.53e-8 (bounds ~5-10x above). Under gravity the authors' 10
+// local/global iterations are far from the converged step: 5.64e-4 m, its derivative 0.312 off
+// (without gravity 7.2e-6 m); the controller's Jacobian is the static one.
+TEST(CheckModelCli, SurfaceBendingUnderGravityAsConfigured) {
+  const Checked c = checkModel(std::string(PROJECT_CONFIG_DIR) + "/paper/surface_bending_mpc.yaml");
+  expectPassedWithConvergedReference(c, 1e-8);
+  if (!c.json.IsMap()) return;
+  EXPECT_EQ(c.json["nodes"].as<int>(), 121);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 1e-7);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["static"]), 3e-7);
+  EXPECT_LT(number(c.json["vjp_rel_error"]), 1e-7);
+  expectStepGapNear(c, 5.64e-4, 0.312);
+}
+
 // configs/liver/liver_retraction_jt.yaml: 1309 nodes, 1 contact, pd defaults for step (10
 // local/global iterations to 1e-6 m, not a fixed budget: it stops at 1.6e-6 m, unconverged),
 // jacobian preconditioner hessian. Measured (31 s on a loaded 2-core host): J vs FD step
@@ -211,9 +227,9 @@ std::string modelSection(const fs::path& path) {
 // `model:` section identical to one that has (the controller pipelines of one scene, e.g.
 // paper/pretension_mpc.yaml, share pretension_jt.yaml's model; the check is of the model).
 TEST(CheckModelCli, EveryShippedPipelineWithAModelIsChecked) {
-  const std::set<std::string> checked = {"paper/pretension_jt.yaml", "paper/multi_point_2d.yaml",
-                                         "paper/multi_point_3d.yaml",
-                                         "liver/liver_retraction_jt.yaml"};
+  const std::set<std::string> checked = {
+      "paper/pretension_jt.yaml", "paper/multi_point_2d.yaml", "paper/multi_point_3d.yaml",
+      "paper/surface_bending_mpc.yaml", "liver/liver_retraction_jt.yaml"};
   std::set<std::string> checked_models;
   for (const std::string& c : checked)
     checked_models.insert(modelSection(fs::path(PROJECT_CONFIG_DIR) / c));

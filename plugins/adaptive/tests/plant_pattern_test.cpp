@@ -111,3 +111,20 @@ TEST(PlantPattern, MultiPoint3dTargetsAreThePlantsResponse) {
 
 }  // namespace
 }  // namespace softafford::adaptive
+
+namespace softafford::adaptive {
+namespace {
+
+// Surface with bending under gravity (experiment 6): both contacts on the top edge moved by
+// (-4, 3, 10) mm and (4, 2, -6) mm from the settled sheet. Same bounds.
+TEST(PlantPattern, SurfaceBendingTargetsAreThePlantsResponse) {
+  const Vector displacement = (Vector(6) << -4e-3, 3e-3, 10e-3, 4e-3, 2e-3, -6e-3).finished();
+  const Pattern p = plantPattern(
+      std::string(PROJECT_CONFIG_DIR) + "/paper/surface_bending_mpc.yaml", displacement, 200);
+  ASSERT_EQ(p.listed.size(), 12);
+  EXPECT_LT((p.measured - p.listed).cwiseAbs().maxCoeff(), 2e-6);
+  EXPECT_GT((p.listed - stack({44, 54, 88, 98}, 3)).norm(), 1.5e-3);
+}
+
+}  // namespace
+}  // namespace softafford::adaptive

@@ -31,7 +31,7 @@ target_compile_definitions(mpc_pipeline_outcome_test PRIVATE
                            PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(mpc_pipeline_outcome_test softafford softafford_plugin_mpc softafford_plugin_pd
                  softafford_plugin_sim_tissue softafford_plugin_distance softafford_plugin_angle
-                 softafford_plugin_multi_point)
+                 softafford_plugin_multi_point softafford_plugin_adaptive)
 gtest_discover_tests(mpc_pipeline_outcome_test TEST_PREFIX "configs.run.mpc." PROPERTIES TIMEOUT 900)
 
 # Experiment 4: the multi-point pipelines under mpc and under adaptive, 5 seeds each, and

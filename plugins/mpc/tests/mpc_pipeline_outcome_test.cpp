@@ -47,10 +47,16 @@ std::vector<double> column(const std::string& csv_path, const std::string& name)
   return values;
 }
 
-Outcome runToTheEnd(const std::string& config) {
+Outcome runToTheEnd(const std::string& config, const std::vector<std::string>& sets = {}) {
   Outcome r;
   const std::string dir = test::freshDir("mpc_outcome");
-  r.cli = test::runCli({"run", std::string(PROJECT_CONFIG_DIR) + "/" + config, "--out", dir}, 900);
+  std::vector<std::string> args = {"run", std::string(PROJECT_CONFIG_DIR) + "/" + config, "--out",
+                                   dir};
+  for (const std::string& set : sets) {
+    args.push_back("--set");
+    args.push_back(set);
+  }
+  r.cli = test::runCli(args, 900);
   r.summary = test::readJson(dir + "/summary.json");
   r.world_strain = column(dir + "/log.csv", "max_strain");
   std::printf("%s\n", r.cli.out.c_str());
@@ -154,6 +160,54 @@ TEST(MpcLiver, WorldStrainStaysUnderTheLimitButTheTargetIsNotReached) {
   EXPECT_NEAR(rmse, 0.0424, 0.004);  // measured 42.4 mm
   // Progress until the limit: loss 2.65e-3 -> 9.0e-4 (measured).
   EXPECT_LT(r.summary["final_loss"].as<double>(), 0.4 * r.summary["initial_loss"].as<double>());
+}
+
+/// The plant's true loss at the end, 1/2 |true_final_kappa - target|^2 (the multi-point
+/// feature's unit weights), over the initial loss.
+double trueLossRatio(const Outcome& r) {
+  const YAML::Node truth = r.summary["true_final_kappa"], target = r.summary["target_kappa"];
+  double loss = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const double e = truth[i].as<double>() - target[i].as<double>();
+    loss += 0.5 * e * e;
+  }
+  return loss / r.summary["initial_loss"].as<double>();
+}
+
+// Experiment 6 (Fig. 11): the sheet as a surface with bending under gravity, four edge markers
+// to 3D targets (the plant's response to a known displacement of both contacts, 1 cm out of
+// the plane): the loss reduced by >= 99 % with the world's det F under the limit of 1.4.
+TEST(MpcSurfaceBending, ReducesTheLossByMoreThan99PercentUnderTheLimit) {
+  const Outcome r = runToTheEnd("paper/surface_bending_mpc.yaml");
+  ASSERT_EQ(r.cli.status, 0) << r.cli.err;
+  print("surface_bending_mpc", r);
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "feature_error_below");
+  const int steps = r.summary["steps"].as<int>();
+  EXPECT_GE(steps, 55);  // measured 65
+  EXPECT_LE(steps, 80);
+  // Loss 7.11e-5 -> 9.0e-10 m^2 (measured reduction 99.9987 %); the plant's true loss too.
+  EXPECT_NEAR(r.summary["initial_loss"].as<double>(), 7.105e-5, 1e-7);
+  EXPECT_LT(r.summary["final_loss"].as<double>(), 1e-4 * r.summary["initial_loss"].as<double>());
+  EXPECT_LT(trueLossRatio(r), 1e-4);  // measured 1.3e-6 (true RMSE 13.6 um)
+  EXPECT_LT(r.summary["true_marker_rmse_m"].as<double>(), 3e-5);
+  ASSERT_EQ(r.world_strain.size(), static_cast<std::size_t>(steps));
+  EXPECT_LE(largest(r.world_strain), 1.4);
+  EXPECT_NEAR(largest(r.world_strain), 1.353, 0.02);  // measured 1.3533 (the model's 1.237)
+}
+
+// The same task under the adaptive baseline (`--set controller.use=adaptive`): it converges
+// too, more slowly (measured 80 steps, loss 4.5e-9, world det F 1.347, tracking error 9.0e-5
+// vs MPC's 8.8e-5 m); it ignores the strain limit, which this target does not reach.
+TEST(MpcSurfaceBending, TheAdaptiveBaselineConvergesMoreSlowly) {
+  const Outcome r = runToTheEnd("paper/surface_bending_mpc.yaml", {"controller.use=adaptive"});
+  ASSERT_EQ(r.cli.status, 0) << r.cli.err;
+  print("surface_bending_adaptive", r);
+  EXPECT_EQ(r.summary["choices"]["controller"].as<std::string>(), "adaptive");
+  const int steps = r.summary["steps"].as<int>();
+  EXPECT_GE(steps, 70);  // measured 80
+  EXPECT_LE(steps, 100);
+  EXPECT_LT(trueLossRatio(r), 1e-4);  // measured 99.994 % reduction (summary's loss)
+  EXPECT_NEAR(largest(r.world_strain), 1.347, 0.02);  // measured 1.3474
 }
 
 }  // namespace
