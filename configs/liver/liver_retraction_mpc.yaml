@@ -15,8 +15,24 @@
 # target, and the linearised bound stops the tool there (23 of 100 steps were infeasible
 # starts, the model's det F overshooting to 1.45 at most by the linearisation). After 100
 # steps: loss 9.0e-4 (from 2.65e-3), marker RMSE 42.4 mm, the plant's largest det F 1.379 (never
-# above 1.4). A single tool node cannot carry this 7.3 cm retraction under det F <= 1.4 on
-# this model; a wider grasp (several tool nodes) would be the next experiment.
+# above 1.4).
+#
+# Why (measured, seed 1): the target is NOT reachable under the plant's det F <= 1.4 with the
+# paper's set-up, so this shortfall is the limit's, not the controller's:
+# - one tool node has 3 degrees of freedom for the 3 coordinates of the target, so the
+#   quasi-static plant's state at the target is (locally) unique: liver_retraction_jt.yaml
+#   reaches it (RMSE 0.37 mm) with the plant's det F at 1.99; along its path the plant's
+#   det F crosses 1.4 at 40.1 mm from the target (step 56 of 169);
+# - a tool grasping a patch (world grasp_radius 0.015: plant nodes 2411-2413, 2429, 2430):
+#   jacobian_transpose reaches the target with det F 1.954, hardly lower;
+# - five independent tool nodes {1290, 1289, 1291, 1307, 1308} under this MPC: 18.4 mm after
+#   200 steps, but the plant's det F reached 1.444 (single grasped nodes concentrate strain);
+#   the same without the limit: 0.26 mm with det F 4.68;
+# - a model with the plant's own mesh and material (the strain gap removed): closest 35.6 mm,
+#   but with the plant at 1.50 (the model's 10-iteration dynamic step lags the plant's
+#   equilibrium); 40.6 mm with 1.34 after 150 steps.
+# The closest approach under det F <= 1.4 is about 40 mm; this pipeline's 42.4 mm at det F
+# 1.379 is within 2.3 mm of it.
 #
 #   softafford run configs/liver/liver_retraction_mpc.yaml
 name: liver_retraction_mpc

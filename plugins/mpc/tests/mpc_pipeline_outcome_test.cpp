@@ -147,8 +147,10 @@ TEST(MpcAngle, ReachesTheCosineWithTheLegsKept) {
 
 // Experiment 5 (Fig. 9): under det F <= 1.4 the liver's world strain never crosses the
 // limit (jacobian_transpose: 1.99, tests/configs/pipeline_outcome_test.cpp), but the limit,
-// measured on the model, stops the retraction 4 cm short (the paper reached 1 mm; see the
-// pipeline's notes). About 100 s on this host.
+// measured on the model, stops the retraction 4 cm short (the paper reached 1 mm). The target
+// is not reachable under the plant's det F <= 1.4 with one tool node (its state at the target
+// is unique and has det F 1.99; along jacobian_transpose's path det F passes 1.4 at 40.1 mm
+// from the target): see the pipeline's notes. About 100 s on this host.
 TEST(MpcLiver, WorldStrainStaysUnderTheLimitButTheTargetIsNotReached) {
   const Outcome r = runToTheEnd("liver/liver_retraction_mpc.yaml");
   ASSERT_EQ(r.cli.status, 1) << r.cli.err;  // not achieved within max_steps
