@@ -23,6 +23,9 @@
 #   quasi-static plant's state at the target is (locally) unique: liver_retraction_jt.yaml
 #   reaches it (RMSE 0.37 mm) with the plant's det F at 1.99; along its path the plant's
 #   det F crosses 1.4 at 40.1 mm from the target (step 56 of 169);
+# - other single tool nodes, jacobian_transpose: 1273 (further behind the control point,
+#   pushing) reaches the target with det F 2.26 (1.4 passed at 39.4 mm); 1304 (ahead of it,
+#   pulling) 2.68 at 18.7 mm (1.4 passed at 52.9 mm);
 # - a tool grasping a patch (world grasp_radius 0.015: plant nodes 2411-2413, 2429, 2430):
 #   jacobian_transpose reaches the target with det F 1.954, hardly lower;
 # - five independent tool nodes {1290, 1289, 1291, 1307, 1308} under this MPC: 18.4 mm after
