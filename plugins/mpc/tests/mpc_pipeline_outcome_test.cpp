@@ -197,6 +197,22 @@ TEST(MpcSurfaceBending, ReducesTheLossByMoreThan99PercentUnderTheLimit) {
   EXPECT_NEAR(largest(r.world_strain), 1.353, 0.02);  // measured 1.3533 (the model's 1.237)
 }
 
+// Negative control: without bending the model's membrane carries no weight out of its plane,
+// and its settled state does not exist (Newton does not converge): a configuration error at
+// `contacts:`, exit status 2, not a run on a meaningless model.
+TEST(MpcSurfaceBending, WithoutBendingTheModelCannotSettle) {
+  const std::string dir = test::freshDir("mpc_outcome");
+  const test::CliResult cli =
+      test::runCli({"run", std::string(PROJECT_CONFIG_DIR) + "/paper/surface_bending_mpc.yaml",
+                    "--set", "model.bending.enabled=false", "--out", dir},
+                   300);
+  EXPECT_EQ(cli.status, 2) << cli.err;
+  EXPECT_NE(cli.err.find("error: contacts (pipeline): pd: settle: the static equilibrium under "
+                         "gravity did not converge"),
+            std::string::npos)
+      << cli.err;
+}
+
 // The same task under the adaptive baseline (`--set controller.use=adaptive`): it converges
 // too, more slowly (measured 80 steps, loss 4.5e-9, world det F 1.347, tracking error 9.0e-5
 // vs MPC's 8.8e-5 m); it ignores the strain limit, which this target does not reach.
