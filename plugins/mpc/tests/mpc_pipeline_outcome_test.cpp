@@ -47,10 +47,16 @@ std::vector<double> column(const std::string& csv_path, const std::string& name)
   return values;
 }
 
-Outcome runToTheEnd(const std::string& config) {
+Outcome runToTheEnd(const std::string& config, const std::vector<std::string>& sets = {}) {
   Outcome r;
   const std::string dir = test::freshDir("mpc_outcome");
-  r.cli = test::runCli({"run", std::string(PROJECT_CONFIG_DIR) + "/" + config, "--out", dir}, 900);
+  std::vector<std::string> args = {"run", std::string(PROJECT_CONFIG_DIR) + "/" + config, "--out",
+                                   dir};
+  for (const std::string& set : sets) {
+    args.push_back("--set");
+    args.push_back(set);
+  }
+  r.cli = test::runCli(args, 900);
   r.summary = test::readJson(dir + "/summary.json");
   r.world_strain = column(dir + "/log.csv", "max_strain");
   std::printf("%s\n", r.cli.out.c_str());
@@ -141,8 +147,10 @@ TEST(MpcAngle, ReachesTheCosineWithTheLegsKept) {
 
 // Experiment 5 (Fig. 9): under det F <= 1.4 the liver's world strain never crosses the
 // limit (jacobian_transpose: 1.99, tests/configs/pipeline_outcome_test.cpp), but the limit,
-// measured on the model, stops the retraction 4 cm short (the paper reached 1 mm; see the
-// pipeline's notes). About 100 s on this host.
+// measured on the model, stops the retraction 4 cm short (the paper reached 1 mm). The target
+// is not reachable under the plant's det F <= 1.4 with one tool node (its state at the target
+// is unique and has det F 1.99; along jacobian_transpose's path det F passes 1.4 at 40.1 mm
+// from the target): see the pipeline's notes. About 100 s on this host.
 TEST(MpcLiver, WorldStrainStaysUnderTheLimitButTheTargetIsNotReached) {
   const Outcome r = runToTheEnd("liver/liver_retraction_mpc.yaml");
   ASSERT_EQ(r.cli.status, 1) << r.cli.err;  // not achieved within max_steps
@@ -154,6 +162,70 @@ TEST(MpcLiver, WorldStrainStaysUnderTheLimitButTheTargetIsNotReached) {
   EXPECT_NEAR(rmse, 0.0424, 0.004);  // measured 42.4 mm
   // Progress until the limit: loss 2.65e-3 -> 9.0e-4 (measured).
   EXPECT_LT(r.summary["final_loss"].as<double>(), 0.4 * r.summary["initial_loss"].as<double>());
+}
+
+/// The plant's true loss at the end, 1/2 |true_final_kappa - target|^2 (the multi-point
+/// feature's unit weights), over the initial loss.
+double trueLossRatio(const Outcome& r) {
+  const YAML::Node truth = r.summary["true_final_kappa"], target = r.summary["target_kappa"];
+  double loss = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const double e = truth[i].as<double>() - target[i].as<double>();
+    loss += 0.5 * e * e;
+  }
+  return loss / r.summary["initial_loss"].as<double>();
+}
+
+// Experiment 6 (Fig. 11): the sheet as a surface with bending under gravity, four edge markers
+// to 3D targets (the plant's response to a known displacement of both contacts, 1 cm out of
+// the plane): the loss reduced by >= 99 % with the world's det F under the limit of 1.4.
+TEST(MpcSurfaceBending, ReducesTheLossByMoreThan99PercentUnderTheLimit) {
+  const Outcome r = runToTheEnd("paper/surface_bending_mpc.yaml");
+  ASSERT_EQ(r.cli.status, 0) << r.cli.err;
+  print("surface_bending_mpc", r);
+  EXPECT_EQ(r.summary["stop_reason"].as<std::string>(), "feature_error_below");
+  const int steps = r.summary["steps"].as<int>();
+  EXPECT_GE(steps, 55);  // measured 65
+  EXPECT_LE(steps, 80);
+  // Loss 7.11e-5 -> 9.0e-10 m^2 (measured reduction 99.9987 %); the plant's true loss too.
+  EXPECT_NEAR(r.summary["initial_loss"].as<double>(), 7.105e-5, 1e-7);
+  EXPECT_LT(r.summary["final_loss"].as<double>(), 1e-4 * r.summary["initial_loss"].as<double>());
+  EXPECT_LT(trueLossRatio(r), 1e-4);  // measured 1.3e-6 (true RMSE 13.6 um)
+  EXPECT_LT(r.summary["true_marker_rmse_m"].as<double>(), 3e-5);
+  ASSERT_EQ(r.world_strain.size(), static_cast<std::size_t>(steps));
+  EXPECT_LE(largest(r.world_strain), 1.4);
+  EXPECT_NEAR(largest(r.world_strain), 1.353, 0.02);  // measured 1.3533 (the model's 1.237)
+}
+
+// Negative control: without bending the model's membrane carries no weight out of its plane,
+// and its settled state does not exist (Newton does not converge): a configuration error at
+// `contacts:`, exit status 2, not a run on a meaningless model.
+TEST(MpcSurfaceBending, WithoutBendingTheModelCannotSettle) {
+  const std::string dir = test::freshDir("mpc_outcome");
+  const test::CliResult cli =
+      test::runCli({"run", std::string(PROJECT_CONFIG_DIR) + "/paper/surface_bending_mpc.yaml",
+                    "--set", "model.bending.enabled=false", "--out", dir},
+                   300);
+  EXPECT_EQ(cli.status, 2) << cli.err;
+  EXPECT_NE(cli.err.find("error: contacts (pipeline): pd: settle: the static equilibrium under "
+                         "gravity did not converge"),
+            std::string::npos)
+      << cli.err;
+}
+
+// The same task under the adaptive baseline (`--set controller.use=adaptive`): it converges
+// too, more slowly (measured 80 steps, loss 4.5e-9, world det F 1.347, tracking error 9.0e-5
+// vs MPC's 8.8e-5 m); it ignores the strain limit, which this target does not reach.
+TEST(MpcSurfaceBending, TheAdaptiveBaselineConvergesMoreSlowly) {
+  const Outcome r = runToTheEnd("paper/surface_bending_mpc.yaml", {"controller.use=adaptive"});
+  ASSERT_EQ(r.cli.status, 0) << r.cli.err;
+  print("surface_bending_adaptive", r);
+  EXPECT_EQ(r.summary["choices"]["controller"].as<std::string>(), "adaptive");
+  const int steps = r.summary["steps"].as<int>();
+  EXPECT_GE(steps, 70);  // measured 80
+  EXPECT_LE(steps, 100);
+  EXPECT_LT(trueLossRatio(r), 1e-4);  // measured 99.994 % reduction (summary's loss)
+  EXPECT_NEAR(largest(r.world_strain), 1.347, 0.02);  // measured 1.3474
 }
 
 }  // namespace
