@@ -7,10 +7,12 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "batched_eigen3.hpp"
 #include "pd_model.hpp"
 #include "softafford/mesh_io.hpp"
 
@@ -118,13 +120,23 @@ void stepJacobianBench(benchmark::State& state, const BenchCase& c, int threads)
   }
 }
 
+// CPU time of the whole process (s): on a shared machine it is the better estimate of an idle
+// core's wall time for one-thread runs (the BLAS and CHOLMOD run on the calling thread).
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // Control cycles along a trajectory (the state moves on each step, as in MPC): step, then the
 // Jacobian warm-started from the previous cycle's. Restarts from the fixture's state every
 // 100 cycles. The counters split a cycle's wall time (ms): the step, the Hessian assembly at
 // the new state, and the Jacobian solve given that assembly.
-void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads) {
+void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads, SimdPath simd) {
   using Clock = std::chrono::steady_clock;
   Fixture& f = fixture(c, threads);
+  const SimdPath default_simd = elementSimdPath();
+  setElementSimdPath(simd);
   const int d = c.mesh.dimension, n = c.mesh.nodeCount();
   Matrix J;
   Eigen::MatrixXd X(n, d);
@@ -133,20 +145,28 @@ void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads) {
   int cycle = 0;
   const int factorizations_before = f.model->hessianFactorizations(JacobianMode::Step);
   double krylov = 0.0, pd = 0.0, step_s = 0.0, assembly_s = 0.0, jacobian_s = 0.0;
+  double step_cpu = 0.0, assembly_cpu = 0.0, jacobian_cpu = 0.0;
   for (auto _ : state) {
     if (++cycle % 100 == 0) f.model->setState(f.q0, f.v0);
     const auto t0 = Clock::now();
+    const double c0 = processCpuSeconds();
     pd += f.model->step(f.action).iterations;
     const auto t1 = Clock::now();
+    const double c1 = processCpuSeconds();
     const Vector& q = f.model->positions();
     for (int i = 0; i < n; ++i) X.row(i) = q.segment(d * i, d).transpose();
     f.model->system().assembleHessian(SystemMode::Step, X);  // jacobian() reuses it
     const auto t2 = Clock::now();
+    const double c2 = processCpuSeconds();
     krylov += f.model->jacobian(JacobianMode::Step, J).iterations;
     const auto t3 = Clock::now();
+    const double c3 = processCpuSeconds();
     step_s += std::chrono::duration<double>(t1 - t0).count();
     assembly_s += std::chrono::duration<double>(t2 - t1).count();
     jacobian_s += std::chrono::duration<double>(t3 - t2).count();
+    step_cpu += c1 - c0;
+    assembly_cpu += c2 - c1;
+    jacobian_cpu += c3 - c2;
   }
   const double cycles = std::max(cycle, 1);
   state.counters["krylov_iterations"] = krylov / cycles;
@@ -154,10 +174,14 @@ void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads) {
   state.counters["step_ms"] = 1e3 * step_s / cycles;
   state.counters["hessian_ms"] = 1e3 * assembly_s / cycles;
   state.counters["jacobian_ms"] = 1e3 * jacobian_s / cycles;
+  state.counters["step_cpu_ms"] = 1e3 * step_cpu / cycles;
+  state.counters["hessian_cpu_ms"] = 1e3 * assembly_cpu / cycles;
+  state.counters["jacobian_cpu_ms"] = 1e3 * jacobian_cpu / cycles;
   // Hessian factorisations per cycle (`hessian` preconditioner; the step's Newton, if any,
   // shares the factor).
   state.counters["factorizations"] =
       (f.model->hessianFactorizations(JacobianMode::Step) - factorizations_before) / cycles;
+  setElementSimdPath(default_simd);
 }
 
 }  // namespace
@@ -180,9 +204,17 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(("step_plus_jacobian/" + suffix).c_str(), stepJacobianBench, c,
                                    threads)
           ->Unit(benchmark::kMillisecond);
+      // The element kernels' SIMD path: the best this CPU has, and (suffix /simd:NAME) each
+      // other one, the scalar element-by-element kernels (simd:off) included, in the same run.
       benchmark::RegisterBenchmark(("trajectory_step_plus_jacobian/" + suffix).c_str(),
-                                   trajectoryBench, c, threads)
+                                   trajectoryBench, c, threads, bestSimdPath())
           ->Unit(benchmark::kMillisecond);
+      for (SimdPath simd : {SimdPath::Off, SimdPath::Generic, SimdPath::Avx2, SimdPath::Avx512})
+        if (simd != bestSimdPath() && simdPathAvailable(simd))
+          benchmark::RegisterBenchmark(
+              ("trajectory_step_plus_jacobian/" + suffix + "/simd:" + simdPathName(simd)).c_str(),
+              trajectoryBench, c, threads, simd)
+              ->Unit(benchmark::kMillisecond);
     }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -1,6 +1,8 @@
 # Differentiable Projective Dynamics model (issue 3).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(softafford_pd_impl STATIC
+  src/batched_eigen3.cpp
+  src/tet_stretch_batch.cpp
   src/cholmod_factor.cpp
   src/hessian_preconditioner.cpp
   src/constraint_group.cpp
@@ -13,6 +15,10 @@ add_library(softafford_pd_impl STATIC
   src/pd_system.cpp
   src/rotation_kernels.cpp
   src/step_matrix_diagnosis.cpp)
+# The batched element kernels: vectorised lane loops (square roots included), compiled for
+# several instruction sets inside the file and chosen at run time (batched_eigen3.hpp). Plain
+# arrays only cross its interface, so no Eigen type meets code built with other flags.
+set_source_files_properties(src/batched_eigen3.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
 target_link_libraries(softafford_pd_impl PUBLIC SoftAfford::sdk SuiteSparse::CHOLMOD
                       OpenMP::OpenMP_CXX)
 target_include_directories(softafford_pd_impl PUBLIC src)

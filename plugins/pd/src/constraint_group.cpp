@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "rotation_kernels.hpp"
+#include "tet_stretch_batch.hpp"
 
 namespace softafford::pd {
 
@@ -152,8 +153,10 @@ struct Kernel {
     }
   }
 
-  // Rotation (ARAP) projection and its derivative.
-  static MatF rotation(const MatF& F, Eigen::Quaterniond* warm, MatDP* dP) {
+  // Rotation (ARAP) projection and its derivative. `known` (3x3 only, optional): the polar
+  // rotation of F, if already computed (then `warm` is not used).
+  static MatF rotation(const MatF& F, Eigen::Quaterniond* warm, MatDP* dP,
+                       const MatF* known = nullptr) {
     if constexpr (D == 2 && K == 2) {
       double trace = 0.0;
       const Mat2 R = polarRotation2(F, &trace);
@@ -169,7 +172,7 @@ struct Kernel {
     } else if constexpr (D == 3 && K == 3) {
       Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
       Eigen::Quaterniond& q = warm ? *warm : local;
-      const Mat3 R = polarRotation3(F, q);
+      const Mat3 R = known ? *known : polarRotation3(F, q);
       if (dP) {
         const Mat3 X = R.transpose() * F;
         const Mat3 S = 0.5 * (X + X.transpose());
@@ -210,9 +213,11 @@ struct Kernel {
     }
   }
 
-  // `rotation` (3x3 only, optional): the polar rotation of F, if already known.
+  // `rotation` (3x3 only, optional): the polar rotation of F, if already known; `known_svd`
+  // (3x3 only, optional, given with `rotation`): F's signed SVD, if already known.
   static MatF volume(const MatF& F, double lo, double hi, Eigen::Quaterniond* warm,
-                     Eigen::Quaterniond* warm_eigen, MatDP* dP, const MatF* rotation = nullptr) {
+                     Eigen::Quaterniond* warm_eigen, MatDP* dP, const MatF* rotation = nullptr,
+                     const Svd3* known_svd = nullptr) {
     const double p = product(F);
     // Inside a band the projection is the identity; an equality (lo == hi) always uses the
     // manifold projection, whose derivative on the manifold is the tangent projector.
@@ -231,7 +236,7 @@ struct Kernel {
       Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
       Eigen::Quaterniond& q = warm ? *warm : local;
       const Mat3 R = rotation ? *rotation : polarRotation3(F, q);
-      const Svd3 svd = signedSvd3(F, R, warm_eigen);
+      const Svd3 svd = known_svd ? *known_svd : signedSvd3(F, R, warm_eigen);
       U = svd.U, V = svd.V, s = svd.s;
     } else {
       const Svd32 svd = svd32(F);
@@ -247,27 +252,32 @@ struct Kernel {
   // matrix, right-hand side and Hessian as the two terms, sharing F and its polar rotation.
   static MatF strainAndVolume(const ConstraintGroup& g, int i, const MatF& F,
                               Eigen::Quaterniond* warm, Eigen::Quaterniond* warm_eigen, MatDP* dP,
-                              double* energy) {
+                              double* energy, const MatF* known_rotation, const Svd3* known_svd) {
     const double w = g.weight[i], wv = g.volume_weight[i], ws = w - wv;
     MatDP dR, dV;
-    const MatF R = rotation(F, warm, dP ? &dR : nullptr);
-    const MatF Pv = volume(F, g.range_min, g.range_max, warm, warm_eigen, dP ? &dV : nullptr, &R);
+    const MatF R = rotation(F, warm, dP ? &dR : nullptr, known_rotation);
+    const MatF Pv =
+        volume(F, g.range_min, g.range_max, warm, warm_eigen, dP ? &dV : nullptr, &R, known_svd);
     if (energy) *energy = 0.5 * ws * (F - R).squaredNorm() + 0.5 * wv * (F - Pv).squaredNorm();
     if (dP) *dP = (ws * dR + wv * dV) / w;
     return (ws * R + wv * Pv) / w;
   }
 
   // P(F) of constraint i, its derivative (if dP) and its energy w/2 ||F - P||^2 (if energy;
-  // the sum over both terms for a fused strain and volume constraint).
+  // the sum over both terms for a fused strain and volume constraint). `known_rotation` and
+  // `known_svd` (3x3 only, optional): F's polar rotation and signed SVD, if already computed
+  // (by the batched kernels below).
   static MatF project(const ConstraintGroup& g, int i, const MatF& F, Eigen::Quaterniond* warm,
-                      Eigen::Quaterniond* warm_eigen, MatDP* dP, double* energy = nullptr) {
+                      Eigen::Quaterniond* warm_eigen, MatDP* dP, double* energy = nullptr,
+                      const MatF* known_rotation = nullptr, const Svd3* known_svd = nullptr) {
     if constexpr (K != 1) {
       if (g.kind == ProjectionKind::Rotation && !g.volume_weight.empty())
-        return strainAndVolume(g, i, F, warm, warm_eigen, dP, energy);
+        return strainAndVolume(g, i, F, warm, warm_eigen, dP, energy, known_rotation, known_svd);
       if (g.kind != ProjectionKind::Bending) {
         const MatF P = g.kind == ProjectionKind::Rotation
-                           ? rotation(F, warm, dP)
-                           : volume(F, g.range_min, g.range_max, warm, warm_eigen, dP);
+                           ? rotation(F, warm, dP, known_rotation)
+                           : volume(F, g.range_min, g.range_max, warm, warm_eigen, dP,
+                                    known_rotation, known_svd);
         if (energy) *energy = 0.5 * g.weight[i] * (F - P).squaredNorm();
         return P;
       }
@@ -308,28 +318,76 @@ inline Eigen::Quaterniond* warmEigen(ConstraintGroup& g, int i, bool use_warm) {
              : nullptr;
 }
 
+// Calls body(i, F_i, known_rotation, known_svd) for the elements elements[0 .. count) (all of
+// the group's if `elements` is null) and returns the sum of the results (in element order on
+// each thread). Tets with a volume term go in batches whose stretch eigenvectors are computed
+// side by side (tet_stretch_batch.hpp) unless elementSimdPath() is Off; the body then receives
+// their polar rotations and signed SVDs, else null pointers (the kernels compute them).
+template <int D, int K, int NN, class Body>
+double forEachElement(ConstraintGroup& g, const Eigen::MatrixXd& X, const int* elements, int count,
+                      int threads, bool parallel, Body&& body) {
+  using MatF = typename Kernel<D, K>::MatF;
+  auto gradient = [&](int i) {
+    const int* nodes = g.nodesOf(i);
+    const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
+    Eigen::Matrix<double, NN, D> Xe;
+    for (int a = 0; a < NN; ++a) Xe.row(a) = X.row(nodes[a]);
+    return MatF(Xe.transpose() * G);
+  };
+  double total = 0.0;
+  if constexpr (D == 3 && K == 3) {
+    const SimdPath path = elementSimdPath();
+    const bool fused = g.kind == ProjectionKind::Rotation && !g.volume_weight.empty();
+    if (path != SimdPath::Off && (fused || g.kind == ProjectionKind::Volume)) {
+      const int batches = (count + kEigenBatch - 1) / kEigenBatch;
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : total) if (parallel)
+      for (int bi = 0; bi < batches; ++bi) {
+        TetStretchBatch batch;
+        const int begin = bi * kEigenBatch;
+        batch.lanes = std::min(kEigenBatch, count - begin);
+        int index[kEigenBatch];
+        for (int l = 0; l < batch.lanes; ++l) {
+          const int i = index[l] = elements ? elements[begin + l] : begin + l;
+          batch.F[l] = gradient(i);
+          // As Kernel::volume: inside a band the projection needs no decomposition.
+          const double p = batch.F[l].determinant();
+          batch.needs_svd[l] = !(g.range_min < g.range_max && p >= g.range_min && p <= g.range_max);
+          batch.needs_rotation[l] = fused || batch.needs_svd[l];
+          batch.warm[l] = &g.warm[i];
+          batch.warm_eigen[l] = &g.warm_eigen[i];
+        }
+        computeTetStretches(path, batch);
+        for (int l = 0; l < batch.lanes; ++l)
+          total += body(index[l], batch.F[l], batch.needs_rotation[l] ? &batch.R[l] : nullptr,
+                        batch.needs_svd[l] ? &batch.svd[l] : nullptr);
+      }
+      return total;
+    }
+  }
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : total) if (parallel)
+  for (int k = 0; k < count; ++k) {
+    const int i = elements ? elements[k] : k;
+    total += body(i, gradient(i), nullptr, nullptr);
+  }
+  return total;
+}
+
 template <int D, int K, int NN>
 double projectAll(ConstraintGroup& g, const Eigen::MatrixXd& X, Eigen::MatrixXd* Pstack,
                   int row_offset, int threads) {
   using Ker = Kernel<D, K>;
   const int count = g.count();
   const bool use_warm = prepareWarmStarts<D, K>(g);
-  double energy = 0.0;
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : energy) \
-    if (threads > 1 && count >= kParallelMinimum)
-  for (int i = 0; i < count; ++i) {
-    const int* nodes = g.nodesOf(i);
-    const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
-    Eigen::Matrix<double, NN, D> Xe;
-    for (int a = 0; a < NN; ++a) Xe.row(a) = X.row(nodes[a]);
-    const typename Ker::MatF F = Xe.transpose() * G;
-    double element_energy = 0.0;
-    const typename Ker::MatF P = Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr,
-                                              warmEigen(g, i, use_warm), nullptr, &element_energy);
-    energy += element_energy;
-    if (Pstack) Pstack->block(row_offset + i * K, 0, K, D) = P.transpose();
-  }
-  return energy;
+  return forEachElement<D, K, NN>(
+      g, X, nullptr, count, threads, threads > 1 && count >= kParallelMinimum,
+      [&](int i, const typename Ker::MatF& F, const typename Ker::MatF* R, const Svd3* svd) {
+        double element_energy = 0.0;
+        const typename Ker::MatF P =
+            Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, warmEigen(g, i, use_warm),
+                         nullptr, &element_energy, R, svd);
+        if (Pstack) Pstack->block(row_offset + i * K, 0, K, D) = P.transpose();
+        return element_energy;
+      });
 }
 
 template <int D, int K, int NN>
@@ -339,27 +397,25 @@ void hessianAll(ConstraintGroup& g, const Eigen::MatrixXd& X, const std::vector<
   constexpr int ND = NN * D;
   const int count = static_cast<int>(elements.size());
   const bool use_warm = prepareWarmStarts<D, K>(g);
-#pragma omp parallel for num_threads(threads) \
-    schedule(static) if (threads > 1 && count >= kParallelColourMinimum)
-  for (int k = 0; k < count; ++k) {
-    const int i = elements[k];
-    const int* nodes = g.nodesOf(i);
-    const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
-    Eigen::Matrix<double, NN, D> Xe;
-    for (int a = 0; a < NN; ++a) Xe.row(a) = X.row(nodes[a]);
-    const typename Ker::MatF F = Xe.transpose() * G;
-    typename Ker::MatDP dP;
-    Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, warmEigen(g, i, use_warm), &dP);
-    // T[(r,c),(b,j)] = sum_c' dP[(r,c),(j,c')] G(b,c'); Hvar[(a,r),(b,j)] = w sum_c G(a,c) T.
-    Eigen::Matrix<double, D * K, ND> T;
-    for (int b = 0; b < NN; ++b)
-      for (int j = 0; j < D; ++j) T.col(b * D + j) = dP.middleCols(j * K, K) * G.row(b).transpose();
-    Eigen::Matrix<double, ND, ND, Eigen::RowMajor> H;
-    const double w = g.weight[i];
-    for (int a = 0; a < NN; ++a)
-      for (int r = 0; r < D; ++r) H.row(a * D + r) = w * (G.row(a) * T.middleRows(r * K, K));
-    sink(i, H.data());
-  }
+  forEachElement<D, K, NN>(
+      g, X, elements.data(), count, threads, threads > 1 && count >= kParallelColourMinimum,
+      [&](int i, const typename Ker::MatF& F, const typename Ker::MatF* R, const Svd3* svd) {
+        const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
+        typename Ker::MatDP dP;
+        Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, warmEigen(g, i, use_warm), &dP,
+                     nullptr, R, svd);
+        // T[(r,c),(b,j)] = sum_c' dP[(r,c),(j,c')] G(b,c'); Hvar[(a,r),(b,j)] = w sum_c G(a,c) T.
+        Eigen::Matrix<double, D * K, ND> T;
+        for (int b = 0; b < NN; ++b)
+          for (int j = 0; j < D; ++j)
+            T.col(b * D + j) = dP.middleCols(j * K, K) * G.row(b).transpose();
+        Eigen::Matrix<double, ND, ND, Eigen::RowMajor> H;
+        const double w = g.weight[i];
+        for (int a = 0; a < NN; ++a)
+          for (int r = 0; r < D; ++r) H.row(a * D + r) = w * (G.row(a) * T.middleRows(r * K, K));
+        sink(i, H.data());
+        return 0.0;
+      });
 }
 
 template <class Fn>

@@ -19,14 +19,21 @@ Eigen::MatrixXd columns(const Eigen::MatrixXd& M, const std::vector<int>& idx) {
 
 std::vector<KrylovStats> blockPcg(const BlockOperator& H, const BlockOperator& precondition,
                                   const Eigen::MatrixXd& B, Eigen::MatrixXd& X, double tolerance,
-                                  int max_iterations) {
+                                  int max_iterations, const Eigen::MatrixXd* HX) {
   const Index m = B.cols();
   std::vector<KrylovStats> stats(m);
-  if (X.rows() != B.rows() || X.cols() != m) X.setZero(B.rows(), m);
+  if (X.rows() != B.rows() || X.cols() != m) {
+    X.setZero(B.rows(), m);
+    HX = nullptr;
+  }
   Eigen::MatrixXd R = B, tmp;
   if (X.squaredNorm() > 0.0) {
-    H(X, tmp);
-    R -= tmp;
+    if (HX && HX->rows() == X.rows() && HX->cols() == m) {
+      R -= *HX;
+    } else {
+      H(X, tmp);
+      R -= tmp;
+    }
   }
   Eigen::VectorXd bnorm(m);
   std::vector<int> active;

@@ -27,9 +27,10 @@ struct KrylovStats {
 };
 
 /// PCG on every column of B (X holds the initial guesses, and receives the solutions).
+/// `HX` (optional): H times the initial X, if the caller has it (saves one product).
 std::vector<KrylovStats> blockPcg(const BlockOperator& H, const BlockOperator& precondition,
                                   const Eigen::MatrixXd& B, Eigen::MatrixXd& X, double tolerance,
-                                  int max_iterations);
+                                  int max_iterations, const Eigen::MatrixXd* HX = nullptr);
 
 /// Preconditioned MINRES for one right-hand side b (x: initial guess in, solution out). The
 /// preconditioner must be symmetric positive definite.

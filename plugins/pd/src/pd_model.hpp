@@ -92,13 +92,14 @@ class PdModel : public DeformationModel {
   /// stopped and *negative_curvature is set instead (Newton then takes a PD step).
   SolveReport solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
                                const SensitivitySettings& s, bool allow_minres = true,
-                               bool* negative_curvature = nullptr);
+                               bool* negative_curvature = nullptr,
+                               const Eigen::MatrixXd* HX = nullptr);
   /// One pass of the configured iteration over the columns of B, preconditioned by
   /// `hessian_factor` if given, else by the PD matrix.
   std::vector<KrylovStats> solveColumns(SystemMode mode, const Eigen::MatrixXd& B,
                                         Eigen::MatrixXd& X, const SensitivitySettings& s,
                                         const CholmodFactor* hessian_factor, bool allow_minres,
-                                        bool* minres_used);
+                                        bool* minres_used, const Eigen::MatrixXd* HX = nullptr);
 
   std::string name_;
   Mesh mesh_;

@@ -23,7 +23,8 @@ SystemMode systemMode(JacobianMode mode) {
 std::vector<KrylovStats> PdModel::solveColumns(SystemMode mode, const Eigen::MatrixXd& B,
                                                Eigen::MatrixXd& X, const SensitivitySettings& s,
                                                const CholmodFactor* hessian_factor,
-                                               bool allow_minres, bool* minres_used) {
+                                               bool allow_minres, bool* minres_used,
+                                               const Eigen::MatrixXd* HX) {
   const bool krylov = s.solver == SensitivitySolver::Krylov;
   const Index m = B.cols();
   // Columns in parallel, unless the system is so small that a thread costs more than it gains.
@@ -46,9 +47,12 @@ std::vector<KrylovStats> PdModel::solveColumns(SystemMode mode, const Eigen::Mat
     };
     const Eigen::MatrixXd Bc = B.middleCols(begin, end - begin);
     Eigen::MatrixXd Xc = X.middleCols(begin, end - begin);
+    const Eigen::MatrixXd HXc =
+        HX ? Eigen::MatrixXd(HX->middleCols(begin, end - begin)) : Eigen::MatrixXd();
     std::vector<KrylovStats> st =
-        krylov ? blockPcg(H, precondition, Bc, Xc, s.tolerance, s.max_iterations)
-               : blockFixedPoint(H, precondition, Bc, Xc, s.tolerance, s.max_iterations);
+        krylov
+            ? blockPcg(H, precondition, Bc, Xc, s.tolerance, s.max_iterations, HX ? &HXc : nullptr)
+            : blockFixedPoint(H, precondition, Bc, Xc, s.tolerance, s.max_iterations);
     for (Index j = 0; j < Bc.cols(); ++j) {
       if (krylov && allow_minres && st[j].negative_curvature) {
         // H is indefinite here (e.g. strong compression): MINRES handles it (both
@@ -72,13 +76,17 @@ std::vector<KrylovStats> PdModel::solveColumns(SystemMode mode, const Eigen::Mat
 
 SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
                                       const SensitivitySettings& s, bool allow_minres,
-                                      bool* negative_curvature) {
+                                      bool* negative_curvature, const Eigen::MatrixXd* HX) {
   SolveReport report;
   const bool krylov = s.solver == SensitivitySolver::Krylov;
   report.method = krylov ? "krylov" : "fixed-point";
   report.tolerance = s.tolerance;
   // X is the initial guess if it has the right shape (warm start), else zero.
-  if (X.rows() != B.rows() || X.cols() != B.cols() || !X.allFinite()) X.setZero(B.rows(), B.cols());
+  if (X.rows() != B.rows() || X.cols() != B.cols() || !X.allFinite()) {
+    X.setZero(B.rows(), B.cols());
+    HX = nullptr;
+  }
+  if (HX && (HX->rows() != B.rows() || HX->cols() != B.cols())) HX = nullptr;
   if (B.cols() == 0 || B.rows() == 0) return report;
   system_->factor(mode);  // surfaces a singular static problem before the parallel region
   HessianPreconditioner* lagged = nullptr;
@@ -103,7 +111,7 @@ SolveReport PdModel::solveSensitivity(SystemMode mode, const Eigen::MatrixXd& B,
     first.max_iterations =
         std::min(s.max_iterations, lagged->iterationBudget(columns, hessian_nonzeros));
   std::vector<KrylovStats> stats = solveColumns(
-      mode, B, X, first, lagged ? &lagged->factor() : nullptr, allow_minres, &minres_used);
+      mode, B, X, first, lagged ? &lagged->factor() : nullptr, allow_minres, &minres_used, HX);
   auto allConverged = [&] {
     return std::all_of(stats.begin(), stats.end(),
                        [](const KrylovStats& k) { return k.converged; });
@@ -167,6 +175,7 @@ SolveReport PdModel::jacobian(JacobianMode mode, Matrix& J) {
   Eigen::MatrixXd& Z = warm_jacobian_[k];
   Eigen::MatrixXd& older = older_jacobian_[k];
   Eigen::MatrixXd last = Z;
+  Eigen::MatrixXd HZ;  // H Z of the chosen guess: PCG's first residual needs no new product
   if (Z.size() > 0 && older.rows() == Z.rows() && older.cols() == Z.cols()) {
     const Index m = Z.cols();
     Eigen::MatrixXd guesses(Z.rows(), 2 * m), products;
@@ -175,8 +184,10 @@ SolveReport PdModel::jacobian(JacobianMode mode, Matrix& J) {
     const double kept = (hessian.B - products.leftCols(m)).norm();
     const double extrapolated = (hessian.B - products.rightCols(m)).norm();
     if (extrapolated < kept) Z = guesses.rightCols(m);
+    HZ = extrapolated < kept ? products.rightCols(m) : products.leftCols(m);
   }
-  SolveReport report = solveSensitivity(sm, hessian.B, Z, settings_.jacobian);
+  SolveReport report = solveSensitivity(sm, hessian.B, Z, settings_.jacobian, true, nullptr,
+                                        HZ.size() > 0 ? &HZ : nullptr);
   older = std::move(last);
   J.setZero(static_cast<Index>(d) * mesh_.nodeCount(), static_cast<Index>(d) * l);
   const std::vector<int>& free_nodes = system_->freeNodes();

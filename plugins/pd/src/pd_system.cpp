@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include "softafford/config_error.hpp"
 
@@ -12,6 +14,33 @@ namespace softafford::pd {
 
 namespace {
 using Triplet = Eigen::Triplet<double>;
+
+// Rows [0, rows) of S * D for D in row-major storage (C columns): each row's C sums are kept
+// in registers over the row's nonzeros (in storage order, as the generic loop below).
+template <int C>
+void sparseRowsTimesDense(const int* outer, const int* inner, const double* values, Index rows,
+                          const double* src, double* dst, int threads) {
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1 && rows * C >= 16384)
+  for (Index r = 0; r < rows; ++r) {
+    double sum[C] = {};
+    for (int k = outer[r]; k < outer[r + 1]; ++k) {
+      const double v = values[k];
+      const double* x = src + static_cast<Index>(inner[k]) * C;
+      for (int c = 0; c < C; ++c) sum[c] += v * x[c];
+    }
+    double* y = dst + r * C;
+    for (int c = 0; c < C; ++c) y[c] = sum[c];
+  }
+}
+
+template <int... Cs>
+bool sparseRowsTimesDenseFixed(std::integer_sequence<int, Cs...>, int cols, const int* outer,
+                               const int* inner, const double* values, Index rows,
+                               const double* src, double* dst, int threads) {
+  return ((cols == Cs + 1 &&
+           (sparseRowsTimesDense<Cs + 1>(outer, inner, values, rows, src, dst, threads), true)) ||
+          ...);
+}
 
 // out = S * D for a row-major sparse S, rows in parallel. D is copied to row-major storage so
 // that every nonzero updates the columns of one contiguous row.
@@ -26,15 +55,20 @@ void sparseTimesDense(const Eigen::SparseMatrix<double, Eigen::RowMajor>& S,
   const Index rows = S.rows(), cols = D.cols();
   const double* src = Drm.data();
   double* dst = result.data();
+  // Up to 12 columns (the Jacobian's 2 d l, the warm start's two guesses of them) with the
+  // column count known at compile time.
+  if (!sparseRowsTimesDenseFixed(std::make_integer_sequence<int, 12>{}, static_cast<int>(cols),
+                                 outer, inner, values, rows, src, dst, threads)) {
 #pragma omp parallel for num_threads(threads) \
     schedule(static) if (threads > 1 && rows * cols >= 16384)
-  for (Index r = 0; r < rows; ++r) {
-    double* y = dst + r * cols;
-    for (Index c = 0; c < cols; ++c) y[c] = 0.0;
-    for (int k = outer[r]; k < outer[r + 1]; ++k) {
-      const double v = values[k];
-      const double* x = src + static_cast<Index>(inner[k]) * cols;
-      for (Index c = 0; c < cols; ++c) y[c] += v * x[c];
+    for (Index r = 0; r < rows; ++r) {
+      double* y = dst + r * cols;
+      for (Index c = 0; c < cols; ++c) y[c] = 0.0;
+      for (int k = outer[r]; k < outer[r + 1]; ++k) {
+        const double v = values[k];
+        const double* x = src + static_cast<Index>(inner[k]) * cols;
+        for (Index c = 0; c < cols; ++c) y[c] += v * x[c];
+      }
     }
   }
   out = result;
@@ -229,6 +263,7 @@ void PdSystem::buildHessianPattern() {
   // Positions of element blocks, and colours for a race-free parallel scatter.
   pair_position_.assign(groups_.size(), {});
   colours_.assign(groups_.size(), {});
+  in_order_.assign(groups_.size(), {});
   for (size_t gi = 0; gi < groups_.size(); ++gi) {
     const ConstraintGroup& g = groups_[gi];
     const int NN = g.nodes_per;
@@ -246,6 +281,8 @@ void PdSystem::buildHessianPattern() {
       }
     }
     colours_[gi] = colourByNodes(g, n_);
+    in_order_[gi].resize(static_cast<size_t>(g.count()));
+    std::iota(in_order_[gi].begin(), in_order_[gi].end(), 0);
   }
 }
 
@@ -365,8 +402,14 @@ const PdHessian& PdSystem::assembleHessian(SystemMode mode, const Eigen::MatrixX
         }
       }
     };
-    for (const std::vector<int>& colour : colours_[gi])
-      hessianCorrections(g, X, colour, threads_, scatter);
+    if (threads_ == 1) {
+      // One thread: no race to avoid, so the elements go in index order, whose neighbours
+      // share nodes and hence the cache lines of H they scatter into.
+      hessianCorrections(g, X, in_order_[gi], 1, scatter);
+    } else {
+      for (const std::vector<int>& colour : colours_[gi])
+        hessianCorrections(g, X, colour, threads_, scatter);
+    }
   }
   return hessian_;
 }

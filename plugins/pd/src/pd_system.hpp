@@ -135,6 +135,7 @@ class PdSystem {
   Eigen::MatrixXd coupling_constant_;                   // -L_fc (x) I
   std::vector<std::vector<int>> pair_position_;         // per group: count*NN*NN, -1 if absent
   std::vector<std::vector<std::vector<int>>> colours_;  // per group: constraints by colour
+  std::vector<std::vector<int>> in_order_;              // per group: 0 .. count-1
 };
 
 }  // namespace softafford::pd

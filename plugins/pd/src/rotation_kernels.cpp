@@ -155,7 +155,6 @@ bool symmetricEigen3(const Mat3& S, Eigen::Quaterniond& warm, Mat3& V, Eigen::Ve
 }
 
 Svd3 signedSvd3(const Mat3& F, const Mat3& R, Eigen::Quaterniond* warm) {
-  Svd3 out;
   const Mat3 X = R.transpose() * F;
   const Mat3 S = 0.5 * (X + X.transpose());
   Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
@@ -169,6 +168,11 @@ Svd3 signedSvd3(const Mat3& F, const Mat3& R, Eigen::Quaterniond* warm) {
     if (E.determinant() < 0.0) E.col(0) = -E.col(0);
     q = Eigen::Quaterniond(E);
   }
+  return signedSvd3FromEigen(R, E, lambda);
+}
+
+Svd3 signedSvd3FromEigen(const Mat3& R, const Mat3& E, const Eigen::Vector3d& lambda) {
+  Svd3 out;
   // Sort descending; a column permutation keeps V a rotation up to the sign of one column.
   int order[3] = {0, 1, 2};
   std::sort(order, order + 3, [&](int a, int b) { return lambda(a) > lambda(b); });

@@ -48,6 +48,10 @@ Svd2 signedSvd2(const Mat2& F);
 /// `R` is the polar rotation of F (from polarRotation3). `warm` (optional) holds the
 /// eigenvectors of the previous call for this element as a quaternion and is updated.
 Svd3 signedSvd3(const Mat3& F, const Mat3& R, Eigen::Quaterniond* warm = nullptr);
+/// The signed SVD from the polar rotation R of F and the eigen-decomposition E diag(lambda) E^T
+/// of the stretch sym(R^T F) (E a proper rotation, lambda unsorted): what signedSvd3 does after
+/// its eigensolver (used by the batched kernels, batched_eigen3.hpp).
+Svd3 signedSvd3FromEigen(const Mat3& R, const Mat3& E, const Eigen::Vector3d& lambda);
 
 /// Eigen-decomposition S = V diag(lambda) V^T of a symmetric 3x3 matrix by cyclic Jacobi
 /// rotations starting from the rotation `warm` (updated to V; V is a proper rotation,

@@ -1,0 +1,47 @@
+#include "tet_stretch_batch.hpp"
+
+namespace softafford::pd {
+
+void computeTetStretches(SimdPath path, TetStretchBatch& b) {
+  Eigen3Batch eigen;
+  int slot[kEigenBatch];  // lane of the eigen batch per element lane, -1 if none
+  int used = 0;
+  for (int l = 0; l < b.lanes; ++l) {
+    slot[l] = -1;
+    if (!b.needs_rotation[l] && !b.needs_svd[l]) continue;
+    b.R[l] = polarRotation3(b.F[l], *b.warm[l]);
+    if (!b.needs_svd[l]) continue;
+    // As signedSvd3 and symmetricEigen3: the stretch, and V from the normalised warm start.
+    const Mat3 X = b.R[l].transpose() * b.F[l];
+    const Mat3 S = 0.5 * (X + X.transpose());
+    Eigen::Quaterniond& q = *b.warm_eigen[l];
+    q.normalize();
+    const Mat3 V = q.toRotationMatrix();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        eigen.S[r * 3 + c][used] = S(r, c);
+        eigen.V[r * 3 + c][used] = V(r, c);
+      }
+    slot[l] = used++;
+  }
+  if (used == 0) return;
+  symmetricEigen3Batch(path, used, eigen);
+  for (int l = 0; l < b.lanes; ++l) {
+    const int k = slot[l];
+    if (k < 0) continue;
+    if (!eigen.converged[k]) {  // rare: the element-by-element solver and its fallback
+      b.svd[l] = signedSvd3(b.F[l], b.R[l], b.warm_eigen[l]);
+      continue;
+    }
+    Mat3 E;
+    Eigen::Vector3d lambda;
+    for (int r = 0; r < 3; ++r) {
+      lambda(r) = eigen.lambda[r][k];
+      for (int c = 0; c < 3; ++c) E(r, c) = eigen.V[r * 3 + c][k];
+    }
+    *b.warm_eigen[l] = Eigen::Quaterniond(E);
+    b.svd[l] = signedSvd3FromEigen(b.R[l], E, lambda);
+  }
+}
+
+}  // namespace softafford::pd

@@ -1,0 +1,25 @@
+// The polar rotations and signed SVDs of up to kEigenBatch tetrahedra's deformation gradients,
+// with the stretches' eigenvectors computed side by side (batched_eigen3.hpp): the same
+// results and warm-start updates as polarRotation3 and signedSvd3 element by element.
+#pragma once
+
+#include "batched_eigen3.hpp"
+#include "rotation_kernels.hpp"
+
+namespace softafford::pd {
+
+struct TetStretchBatch {
+  int lanes = 0;
+  Mat3 F[kEigenBatch];                          ///< in: deformation gradients
+  bool needs_rotation[kEigenBatch];             ///< in: lanes whose polar rotation is wanted
+  bool needs_svd[kEigenBatch];                  ///< in: lanes whose signed SVD is wanted (and R)
+  Eigen::Quaterniond* warm[kEigenBatch];        ///< in/out: polar warm starts
+  Eigen::Quaterniond* warm_eigen[kEigenBatch];  ///< in/out: stretch eigenvector warm starts
+  Mat3 R[kEigenBatch];                          ///< out: polar rotations (lanes that need it)
+  Svd3 svd[kEigenBatch];                        ///< out: signed SVDs (lanes with needs_svd)
+};
+
+/// Fills R and svd of the lanes that need them, on `path` (not SimdPath::Off).
+void computeTetStretches(SimdPath path, TetStretchBatch& batch);
+
+}  // namespace softafford::pd
