@@ -183,7 +183,9 @@ struct Kernel {
         for (int m = 0; m < 3; ++m)
           for (int n = 0; n < 3; ++n)
             B.col(m * 3 + n) = Eigen::Vector3d::Unit(n).cross(R.row(m).transpose());
-        *dP = B.transpose() * Minv * B;
+        // Coefficient-wise: Eigen would send a 9x3 by 3x9 product to its blocked GEMM.
+        const Eigen::Matrix<double, 3, 9> MB = Minv * B;
+        *dP = B.transpose().lazyProduct(MB);
       }
       return R;
     } else {

@@ -1,6 +1,6 @@
 // The polar rotations and signed SVDs of up to kEigenBatch tetrahedra's deformation gradients,
-// with the stretches' eigenvectors computed side by side (batched_eigen3.hpp): the same
-// results and warm-start updates as polarRotation3 and signedSvd3 element by element.
+// computed side by side (batched_polar3.hpp, batched_eigen3.hpp): the same results and
+// warm-start updates as polarRotation3 and signedSvd3 element by element.
 #pragma once
 
 #include "batched_eigen3.hpp"

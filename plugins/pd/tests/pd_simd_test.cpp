@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "batched_eigen3.hpp"
+#include "batched_polar3.hpp"
 #include "constraint_group.hpp"
 #include "mesh_constraints.hpp"
 #include "rotation_kernels.hpp"
@@ -102,8 +103,81 @@ TEST(PdSimd, BatchedJacobiEqualsTheScalarSolverLaneByLane) {
           worst = std::max(worst, std::abs(batch.lambda[k][l] - lambda(k)));
       }
     }
-    // measured: 0 on generic, avx2 and avx512 (the same operations in the same order)
+    // measured: 4.6e-15 (generic, avx2), 6.6e-15 (avx512): the same rotations, but V^T S V
+    // and the norms are summed in another order than Eigen's
     EXPECT_LT(worst, 1e-12) << simdPathName(path);
+  }
+}
+
+// Each lane equals polarRotation3 from the same warm start (R and the updated quaternion):
+// random F with a rigid rotation, from the identity and from nearby warm starts, an inverted
+// F, F = 0; a warm start so far off that tr(R^T F) <= 0 is reported unconverged (the caller
+// then uses polarRotation3 with its SVD fallback).
+TEST(PdSimd, BatchedPolarRotationEqualsTheScalarOneLaneByLane) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<Mat3> matrices;
+  std::vector<Eigen::Quaterniond> warms;
+  for (int k = 0; k < 30; ++k) {
+    Mat3 F = Mat3::Identity();
+    for (int e = 0; e < 9; ++e) F(e / 3, e % 3) += 0.4 * u(rng);
+    const Eigen::Quaterniond rigid =
+        Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+    F = rigid.toRotationMatrix() * F;
+    matrices.push_back(F);
+    // from the identity (cold), or from a nearby rotation (warm, not normalised)
+    warms.push_back(
+        k % 2 == 0 ? Eigen::Quaterniond::Identity()
+                   : Eigen::Quaterniond(rigid.coeffs() * 1.3 +
+                                        0.05 * Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng))));
+  }
+  Mat3 inverted = Eigen::Vector3d(1.1, 0.9, -0.2).asDiagonal();
+  matrices.push_back(inverted);
+  warms.push_back(Eigen::Quaterniond::Identity());
+  matrices.push_back(Mat3::Zero());
+  warms.push_back(Eigen::Quaterniond::Identity());
+  matrices.push_back(Mat3::Identity());  // warm start: a half turn, tr(R^T F) = -1
+  warms.push_back(Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0));
+  const int count = static_cast<int>(matrices.size());
+  ASSERT_EQ(count % kEigenBatch, 1);  // the last batch is partial
+  for (SimdPath path : batchedPaths()) {
+    double worst = 0.0;
+    int unconverged = 0;
+    for (int begin = 0; begin < count; begin += kEigenBatch) {
+      const int lanes = std::min(kEigenBatch, count - begin);
+      Polar3Batch batch;
+      for (int l = 0; l < lanes; ++l) {
+        for (int e = 0; e < 9; ++e) batch.F[e][l] = matrices[begin + l](e / 3, e % 3);
+        const Eigen::Quaterniond& q = warms[begin + l];
+        batch.q[0][l] = q.w();
+        batch.q[1][l] = q.x();
+        batch.q[2][l] = q.y();
+        batch.q[3][l] = q.z();
+      }
+      polarRotation3Batch(path, lanes, batch);
+      for (int l = 0; l < lanes; ++l) {
+        // polarRotation3 goes to its SVD where the warm start is so far off that
+        // tr(R0^T F) <= 0 (here the cold starts from the identity under large rigid
+        // rotations, and the half turn); everywhere else Newton converges.
+        const Mat3& F = matrices[begin + l];
+        const Mat3 R0 = warms[begin + l].normalized().toRotationMatrix();
+        const bool far = F.norm() > 0.0 && (R0.transpose() * F).trace() <= 0.0;
+        EXPECT_EQ(batch.converged[l] == 0, far) << simdPathName(path) << " " << begin + l;
+        if (!batch.converged[l]) {
+          ++unconverged;
+          continue;
+        }
+        Eigen::Quaterniond q = warms[begin + l];
+        const Mat3 R = polarRotation3(matrices[begin + l], q);
+        for (int e = 0; e < 9; ++e)
+          worst = std::max(worst, std::abs(batch.R[e][l] - R(e / 3, e % 3)));
+        worst = std::max({worst, std::abs(batch.q[0][l] - q.w()), std::abs(batch.q[1][l] - q.x()),
+                          std::abs(batch.q[2][l] - q.y()), std::abs(batch.q[3][l] - q.z())});
+      }
+    }
+    EXPECT_GE(unconverged, 1) << simdPathName(path);  // the half turn at least
+    EXPECT_LT(unconverged, count / 2) << simdPathName(path);
+    EXPECT_LT(worst, 1e-12) << simdPathName(path);  // measured: 6.7e-16 (avx512: 8.9e-16)
   }
 }
 

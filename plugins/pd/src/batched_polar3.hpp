@@ -1,0 +1,24 @@
+// Polar rotations of several 3x3 deformation gradients at once, one per SIMD lane (structure
+// of arrays): polarRotation3 (rotation_kernels.hpp) vectorised ACROSS elements. Same
+// interface rules and run-time choice of instruction set as batched_eigen3.hpp.
+#pragma once
+
+#include "batched_eigen3.hpp"
+
+namespace softafford::pd {
+
+/// kEigenBatch matrices, entry e of lane l at [e][l]. In: F (row-major 3x3) and q, the warm
+/// start (w, x, y, z; any norm). Out: q (the rotation, normalised), R (row-major 3x3) and
+/// converged (0 where polarRotation3 would fall back to an SVD: the caller then calls it).
+/// Lanes >= `lanes` are ignored.
+struct Polar3Batch {
+  double F[9][kEigenBatch];
+  double q[4][kEigenBatch];
+  double R[9][kEigenBatch];
+  unsigned char converged[kEigenBatch];
+};
+
+/// The Newton iterations of polarRotation3 on tr(R^T F), lane by lane, on `path` (not Off).
+void polarRotation3Batch(SimdPath path, int lanes, Polar3Batch& batch);
+
+}  // namespace softafford::pd
