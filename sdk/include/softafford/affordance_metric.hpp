@@ -1,6 +1,7 @@
 // AffordanceMetric: scores a contact combination before acting (paper Sec. III-C).
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,16 @@ struct AffordanceQuery {
 struct AffordanceScore {
   double score = 0.0;  ///< larger is better; the metric's own unit (documented by it)
   std::string detail;  ///< e.g. "area=..., vertices=..."
+  /// A size of the combination's manipulability sets (paper eq. 29), larger is better: for
+  /// `minkowski`, the sum over markers i of the area (d = 2, m^2) or volume (d = 3, m^3) of
+  /// the Minkowski sum over contacts j of J_ij G_j in marker-displacement space. NaN when
+  /// the metric has no such number.
+  double area_metric = std::numeric_limits<double>::quiet_NaN();
+  /// Each contact's term of `score`, in the order of AffordanceQuery::contact_nodes, in the
+  /// unit of score (for `minkowski`: contact j's support-function term of Delta L_m, so the
+  /// terms sum to score when score is the support-function value). Empty when the metric
+  /// does not split its score by contact.
+  std::vector<double> per_contact;
 };
 
 class AffordanceMetric {

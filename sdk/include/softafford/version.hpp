@@ -17,7 +17,8 @@
 //    PluginFactory::create<Interface>() (one typed virtual per kind); ControlInput::features
 //    (FeatureFunction); Controller::predictedFeatures(), metricNames(), lastMetrics().
 // 4: ActionSet (action_set.hpp) gains half-space offsets and an inward radius.
-#define SOFTAFFORD_ABI_VERSION 4
+// 5: AffordanceScore gains area_metric and per_contact.
+#define SOFTAFFORD_ABI_VERSION 5
 #endif
 
 #define SOFTAFFORD_STRINGIFY_DETAIL(x) #x
