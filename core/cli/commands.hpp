@@ -11,5 +11,6 @@ int commandPlugins(int argc, char** argv);
 int commandCheckModel(int argc, char** argv);
 int commandCompare(int argc, char** argv);
 int commandPlot(int argc, char** argv);
+int commandAffordance(int argc, char** argv);
 
 }  // namespace softafford::cli

@@ -21,6 +21,8 @@ constexpr const char* kUsage =
     "                      table of runs; Welch's t-test between two groups of runs\n"
     "  plot RUN_DIR... [--out DIR]\n"
     "                      PNG figures of loss, strain, tracking error, actions over time\n"
+    "  affordance CONFIG [--out DIR]\n"
+    "                      rank the combinations of the candidate contacts (affordance:)\n"
     "  --version           print the version\n"
     "\n"
     "Each command takes --help. Exit status: 0 task achieved, 1 task not achieved,\n"
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
   if (command == "check-model") return softafford::cli::commandCheckModel(argc, argv);
   if (command == "compare") return softafford::cli::commandCompare(argc, argv);
   if (command == "plot") return softafford::cli::commandPlot(argc, argv);
+  if (command == "affordance") return softafford::cli::commandAffordance(argc, argv);
   std::fprintf(stderr, "softafford: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return 2;
 }

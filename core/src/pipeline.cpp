@@ -6,6 +6,7 @@
 #include "pipeline_limits.hpp"
 #include "pipeline_points.hpp"
 #include "run_settings.hpp"
+#include "softafford/node_selection.hpp"
 
 namespace softafford::core {
 namespace {
@@ -85,6 +86,7 @@ void bindActuators(Pipeline& p, PluginRegistry& registry, const Value& root) {
 }
 
 void buildFeatures(Pipeline& p, PluginRegistry& registry, const Value& root) {
+  if (p.features.featureCount() > 0) return;  // built early for `contacts: auto`
   auto note = pluginNoter(p);
   const auto& feature_sections = root.at("features").asList();
   for (std::size_t f = 0; f < feature_sections.size(); ++f) {
@@ -94,6 +96,24 @@ void buildFeatures(Pipeline& p, PluginRegistry& registry, const Value& root) {
     anchoring(feature_sections[f], [&] { feature->configure(p.dimension, p.markerCount()); });
     p.features.add(feature, feature_sections[f].getString("plugin"));
     note("features[" + std::to_string(f) + "]", feature_sections[f]);
+  }
+}
+
+/// The optional affordance metric and the ranking's plan (affordance.candidates).
+void buildAffordance(Pipeline& p, PluginRegistry& registry, const Value& root) {
+  if (p.affordance || !root.has("affordance")) return;  // built early for `contacts: auto`
+  const Value& section = root.at("affordance");
+  const Value& metric = section.at("metric");
+  if (!p.model) throw section.error("the affordance stage needs a `model:` section", "pipeline");
+  checkLengths(registry, metric, p.dimension, p.markerCount());
+  p.affordance = registry.create<AffordanceMetric>(metric, PluginKind::AffordanceMetric);
+  pluginNoter(p)("affordance", metric);
+  if (section.has("candidates")) {
+    const double radius = section.has("action_radius") ? section.getReal("action_radius")
+                                                       : readControlLimits(root).max_action_norm;
+    const Value& contacts = root.at("contacts");
+    const int l = contacts.isList() ? static_cast<int>(contacts.asList().size()) : 0;
+    p.affordance_plan = readAffordancePlan(*p.model, section, radius, l);
   }
 }
 
@@ -109,15 +129,32 @@ void buildController(Pipeline& p, PluginRegistry& registry, const Value& root) {
                              controller.getString("plugin"));
   p.limits = readControlLimits(root);
 
-  if (root.has("affordance")) {
-    const Value& metric = root.at("affordance").at("metric");
-    checkLengths(registry, metric, p.dimension, p.markerCount());
-    p.affordance = registry.create<AffordanceMetric>(metric, PluginKind::AffordanceMetric);
-    note("affordance", metric);
-    if (!p.model)
-      throw root.at("affordance")
-          .error("the affordance stage needs a `model:` section", "pipeline");
-  }
+  buildAffordance(p, registry, root);
+}
+
+/// `contacts: auto`: markers and features first, then the ranking's best combination, as a
+/// list of model nodes located at the `auto`.
+Value chooseContacts(Pipeline& p, PluginRegistry& registry, const Value& root) {
+  const Value& contacts = root.at("contacts");
+  if (!p.model) throw contacts.error("`auto` needs a `model:` section", "pipeline");
+  p.dimension = p.model->dimension();
+  const Value& markers = root.at("markers");
+  const std::vector<EmbeddedPoint> embedded = resolvePointRefs(p.model->mesh(), markers);
+  anchoring(markers, [&] { p.model->setMarkers(embedded); });
+  p.marker_rest = p.model->markerPositions();
+  buildFeatures(p, registry, root);
+  buildAffordance(p, registry, root);
+  p.contact_choice = rankCombinations(p, *p.affordance_plan);
+  if (p.contact_choice->ranked.empty())
+    throw root.at("affordance")
+        .error("no combination of the candidates passes min_distance: nothing to choose",
+               "pipeline");
+  std::vector<Value> nodes;
+  for (int node : p.contact_choice->ranked.front().nodes)
+    nodes.push_back(Value::integer(node, contacts.location()));
+  Value chosen = Value::list(std::move(nodes), contacts.location());
+  chosen.assignPaths("contacts");
+  return chosen;
 }
 
 }  // namespace
@@ -129,7 +166,8 @@ std::unique_ptr<Pipeline> buildPipeline(PipelineConfig config, PluginRegistry& r
   const Value& root = p.config.root;
   readGlobals(p, registry);
   buildModelAndSensor(p, registry, root);
-  placeContactsAndMarkers(p, root);
+  const Value chosen = isAutoContacts(root) ? chooseContacts(p, registry, root) : Value();
+  placeContactsAndMarkers(p, root, isAutoContacts(root) ? chosen : root.at("contacts"));
   bindActuators(p, registry, root);
   buildFeatures(p, registry, root);
   buildController(p, registry, root);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "affordance_ranking.hpp"
 #include "feature_stack.hpp"
 #include "pipeline_config.hpp"
 #include "run_settings.hpp"
@@ -35,6 +36,10 @@ struct Pipeline {
   std::vector<ActuatorBinding> actuators;   ///< the world (all contacts), or the arms
   std::shared_ptr<Controller> controller;
   std::shared_ptr<AffordanceMetric> affordance;  ///< optional
+  /// The candidates and settings of the ranking (affordance.candidates), when given.
+  std::optional<AffordancePlan> affordance_plan;
+  /// `contacts: auto`: the ranking that chose the contacts (its best combination).
+  std::optional<AffordanceRanking> contact_choice;
   FeatureStack features;
   RunSettings run;  ///< output, target latching, affordance radius, stop criteria
 

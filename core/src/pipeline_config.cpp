@@ -1,6 +1,7 @@
 #include "pipeline_config.hpp"
 
 #include <filesystem>
+#include <optional>
 
 #include "actuator_contacts.hpp"
 #include "core_owned_keys.hpp"
@@ -79,9 +80,28 @@ PipelineConfig loadPipelineConfig(const std::string& file,
   const ChoiceResolution choices =
       resolveChoiceSections(config.root, *pipelineSchema(), validate_section, problems);
   config.choices = choices.choices;
+  // `contacts: auto` (the affordance ranking chooses them): the schema checks the rest with an
+  // empty list in its place.
+  std::optional<Value> auto_contacts;
+  if (const Value* c = config.root.find("contacts"); c && isAutoContacts(config.root)) {
+    auto_contacts = *c;
+    config.root.set("contacts", Value::list({}, c->location()));
+  }
   std::vector<Diagnostic> schema_problems;
   pipelineSchema()->validate(config.root, "pipeline", schema_problems, config.base_dir,
                              validate_section);
+  if (auto_contacts) {
+    config.root.set("contacts", *auto_contacts);
+    const Value* affordance = config.root.find("affordance");
+    if (!affordance || !affordance->isMap() || !affordance->has("candidates") ||
+        !affordance->has("contacts_per_combination"))
+      problems.push_back(config.root.at("contacts")
+                             .error("`auto` needs an `affordance:` section with `candidates` and "
+                                    "`contacts_per_combination`",
+                                    "pipeline")
+                             .diagnostics()
+                             .front());
+  }
   for (Diagnostic& d : schema_problems)
     if (!underAnyPath(d.key_path, choices.failed_paths)) problems.push_back(std::move(d));
   checkSources(config.root, problems);

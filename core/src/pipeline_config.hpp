@@ -18,6 +18,12 @@ struct PipelineConfig {
   std::vector<ChoiceMade> choices;  ///< the choice sections (choice_sections.hpp), file order
 };
 
+/// Whether the root's `contacts:` is `auto` (chosen by the affordance ranking at build time).
+inline bool isAutoContacts(const Value& root) {
+  const Value* c = root.find("contacts");
+  return c && c->isString() && c->asString() == "auto";
+}
+
 /// Reads `file`, applies `--set` overrides in order, resolves choice sections (every
 /// alternative validated, the chosen one put in place; choice_sections.hpp), validates the
 /// top level and every

@@ -108,8 +108,7 @@ NodeList resolveContactNodes(const DeformationModel& model, const Value& contact
   return nodes;
 }
 
-void placeContactsAndMarkers(Pipeline& p, const Value& root) {
-  const Value& contacts = root.at("contacts");
+void placeContactsAndMarkers(Pipeline& p, const Value& root, const Value& contacts) {
   const Value& markers = root.at("markers");
   ResolvedPoints contact_points, marker_points;
   if (p.model) {

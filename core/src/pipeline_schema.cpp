@@ -1,5 +1,6 @@
 #include "pipeline_schema.hpp"
 
+#include "affordance_candidates.hpp"
 #include "pipeline_limits.hpp"
 #include "softafford/plugin_kind.hpp"
 
@@ -61,7 +62,9 @@ std::shared_ptr<const ParameterSchema> pipelineSchema() {
             "`actuators` entry, e.g. [[0], [1]] (default: a single actuator drives all)");
     s->pointRefs("contacts")
         .required()
-        .doc("contact points: model node indices or {position: [..]} (m)");
+        .doc(
+            "contact points: model node indices or {position: [..]} (m), or `auto`: the best "
+            "combination of the affordance ranking (affordance.candidates)");
     s->pointRefs("markers").required().doc(
         "tracked feature points: model node indices or {position: [..]} (m)");
     s->pluginList("features", PluginKind::FeatureDescriptor)
@@ -84,9 +87,35 @@ std::shared_ptr<const ParameterSchema> pipelineSchema() {
         .optional()
         .greaterThan(0)
         .doc("radius of each contact's action set (default: the per-step bound of `limits`)");
+    affordance->sectionList("candidates", candidateGroupSchema())
+        .optional()
+        .doc(
+            "candidate contacts to rank (`softafford affordance`, `contacts: auto`): groups of "
+            "explicit nodes or boundary samples, each with its action set");
+    affordance->integer("contacts_per_combination")
+        .optional()
+        .min(1)
+        .doc("l, contacts per ranked combination (default: the number of `contacts:`)");
+    affordance->real("min_distance")
+        .unit("m")
+        .defaultValue(0.0)
+        .min(0.0)
+        .doc("skip combinations with two contacts closer than this (the paper: 0.02 m)");
+    affordance->choice("jacobian", std::vector<std::string>{"superposition", "exact"})
+        .defaultValue("superposition")
+        .doc(
+            "superposition: each contact's Jacobian with only it held (the paper); exact: the "
+            "Jacobian with all contacts of the combination held together");
+    affordance->choice("linearization", std::vector<std::string>{"static", "step"})
+        .defaultValue("static")
+        .doc("the model's Jacobian the ranking uses (quasi-static equilibrium or one step)");
+    affordance->integer("max_combinations")
+        .defaultValue(100000)
+        .min(1)
+        .doc("bound on the combinations to rank, checked before ranking");
     s->section("affordance", affordance)
         .optional()
-        .doc("score the configured contacts before acting");
+        .doc("score the configured contacts before acting, and rank candidate contacts");
 
     auto output = std::make_shared<ParameterSchema>();
     output->integer("frames_every")

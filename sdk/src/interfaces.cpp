@@ -1,4 +1,5 @@
 // Out-of-line parts of the interface classes.
+#include "softafford/config_error.hpp"
 #include "softafford/controller.hpp"
 #include "softafford/deformation_model.hpp"
 
@@ -10,6 +11,10 @@ const char* jacobianModeName(JacobianMode mode) {
 
 std::string DeformationModel::convergeForwardSolves(double) {
   return {};
+}
+
+SolveReport DeformationModel::contactJacobians(JacobianMode, Matrix&, Matrix&) {
+  throw RuntimeFault("this deformation model does not provide contact stiffness Jacobians");
 }
 
 void DeformationModel::setMarkers(std::vector<EmbeddedPoint> markers) {

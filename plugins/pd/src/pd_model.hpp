@@ -43,6 +43,10 @@ class PdModel : public DeformationModel {
   SolveReport solveStatic(const Vector& action) override;
   SolveReport jacobian(JacobianMode mode, Matrix& J) override;
   SolveReport vectorJacobianProduct(JacobianMode mode, const Vector& dL_dq, Vector& dL_da) override;
+  bool providesContactJacobians() const override { return true; }
+  /// S = H_cc - B^T Z: the exact Hessian's contact block plus its coupling to the free dofs
+  /// through the Jacobian's free rows Z (B = -H_fc).
+  SolveReport contactJacobians(JacobianMode mode, Matrix& J, Matrix& S) override;
   /// Newton with the Hessian preconditioner for step() and solveStatic(), to `tolerance` m.
   std::string convergeForwardSolves(double tolerance) override;
   void strain(StrainMeasure measure, Vector& per_element,

@@ -186,6 +186,15 @@ SolveReport PdModel::jacobian(JacobianMode mode, Matrix& J) {
   return report;
 }
 
+SolveReport PdModel::contactJacobians(JacobianMode mode, Matrix& J, Matrix& S) {
+  const SolveReport report = jacobian(mode, J);
+  const SystemMode sm = systemMode(mode);
+  const Eigen::MatrixXd& Z = warm_jacobian_[sm == SystemMode::Step ? 0 : 1];  // J's free rows
+  const PdHessian& hessian = system_->assembleHessian(sm, stateMatrix(q_));
+  S = system_->contactHessian(sm, stateMatrix(q_)) - hessian.B.transpose() * Z;
+  return report;
+}
+
 SolveReport PdModel::vectorJacobianProduct(JacobianMode mode, const Vector& dL_dq, Vector& dL_da) {
   const int d = mesh_.dimension, l = contactCount();
   if (dL_dq.size() != q_.size())

@@ -371,6 +371,41 @@ const PdHessian& PdSystem::assembleHessian(SystemMode mode, const Eigen::MatrixX
   return hessian_;
 }
 
+Eigen::MatrixXd PdSystem::contactHessian(SystemMode mode, const Eigen::MatrixXd& X) {
+  const int d = d_, l = contactCount();
+  Eigen::MatrixXd Hcc = Eigen::MatrixXd::Zero(d * l, d * l);
+  const Eigen::SparseMatrix<double>& A = fullMatrix(mode);
+  for (int c = 0; c < A.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, c); it; ++it) {
+      const int a = contact_index_[it.row()], b = contact_index_[it.col()];
+      if (a < 0 || b < 0) continue;
+      for (int r = 0; r < d; ++r) Hcc(d * a + r, d * b + r) += it.value();
+    }
+  for (size_t gi = 0; gi < groups_.size(); ++gi) {
+    ConstraintGroup& g = groups_[gi];
+    if (g.isQuadratic()) continue;
+    const int NN = g.nodes_per, ND = NN * d;
+    // Elements of one colour share no node, so no two write the same (contact, contact) block.
+    const CorrectionSink scatter = [&](int i, const double* Hv) {
+      const int* nodes = g.nodesOf(i);
+      for (int a = 0; a < NN; ++a) {
+        const int ca = contact_index_[nodes[a]];
+        if (ca < 0) continue;
+        for (int b = 0; b < NN; ++b) {
+          const int cb = contact_index_[nodes[b]];
+          if (cb < 0) continue;
+          for (int r = 0; r < d; ++r)
+            for (int j = 0; j < d; ++j)
+              Hcc(d * ca + r, d * cb + j) -= Hv[(a * d + r) * ND + b * d + j];
+        }
+      }
+    };
+    for (const std::vector<int>& colour : colours_[gi])
+      hessianCorrections(g, X, colour, threads_, scatter);
+  }
+  return Hcc;
+}
+
 void PdSystem::multiplyHessian(const Eigen::MatrixXd& x, Eigen::MatrixXd& y) const {
   sparseTimesDense(hessian_.H, x, y, omp_in_parallel() ? 1 : threads_);
 }

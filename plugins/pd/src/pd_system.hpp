@@ -88,6 +88,10 @@ class PdSystem {
   /// a call with the mode and positions of the previous one returns it unchanged.
   const PdHessian& assembleHessian(SystemMode mode, const Eigen::MatrixXd& X);
 
+  /// The exact Hessian's block on the contact dofs at X, (d l) x (d l) dense, contact order
+  /// (dof d * contact + axis): the constant matrix of `mode` minus the projections' derivative.
+  Eigen::MatrixXd contactHessian(SystemMode mode, const Eigen::MatrixXd& X);
+
   /// The Hessian last assembled.
   const PdHessian& hessian() const { return hessian_; }
   /// y = H x for dof vectors stacked as columns (parallel over rows when not nested).

@@ -49,6 +49,18 @@ class DeformationModel : public ModelQuery {
   /// the model as configured, and says so.
   virtual std::string convergeForwardSolves(double tolerance);
 
+  /// Optional: whether contactJacobians() is implemented (default false).
+  virtual bool providesContactJacobians() const { return false; }
+  /// Optional (providesContactJacobians()): at the current state and contacts, J = dq/da as
+  /// jacobian(mode, J) gives it, and the contact stiffness S = dF/da, (d*l) x (d*l) in N/m,
+  /// F (d*l, N) the forces the contacts apply to the tissue to hold it where it is (the
+  /// Schur complement of the linearised system on the contact dofs). With S^{-1} the
+  /// displacements of the contacts under given contact forces, J S^{-1} are the model's
+  /// Green's functions at the contact nodes: the affordance ranking derives the Jacobian of
+  /// any subset of the contacts from one call (core/src/candidate_jacobians.hpp). The default
+  /// throws RuntimeFault.
+  virtual SolveReport contactJacobians(JacobianMode mode, Matrix& J, Matrix& S);
+
   /// Embeds the markers (feature points) in this model's mesh; s = Phi q (paper eq. 4).
   void setMarkers(std::vector<EmbeddedPoint> markers);
   const std::vector<EmbeddedPoint>& markers() const final { return markers_; }

@@ -18,7 +18,8 @@
 //    (FeatureFunction); Controller::predictedFeatures(), metricNames(), lastMetrics().
 // 4: ActionSet (action_set.hpp) gains half-space offsets and an inward radius.
 // 5: AffordanceScore gains area_metric and per_contact.
-#define SOFTAFFORD_ABI_VERSION 5
+// 6: DeformationModel::providesContactJacobians() and contactJacobians() (optional).
+#define SOFTAFFORD_ABI_VERSION 6
 #endif
 
 #define SOFTAFFORD_STRINGIFY_DETAIL(x) #x

@@ -14,10 +14,14 @@ class BallAffordance final : public AffordanceMetric {
   BallAffordance(const Value&, const PluginContext&) {}
   AffordanceScore score(const AffordanceQuery& q) const override {
     const Vector g = q.dkappa_ds.transpose() * q.weights.cwiseProduct(q.kappa - q.kappa_target);
-    double total = 0.0;
-    for (std::size_t j = 0; j < q.marker_jacobians.size(); ++j)
-      total += q.action_sets[j].radius * (q.marker_jacobians[j].transpose() * g).norm();
-    return {total, "ball bound"};
+    AffordanceScore s;
+    s.detail = "ball bound";
+    for (std::size_t j = 0; j < q.marker_jacobians.size(); ++j) {
+      s.per_contact.push_back(q.action_sets[j].radius *
+                              (q.marker_jacobians[j].transpose() * g).norm());
+      s.score += s.per_contact.back();
+    }
+    return s;
   }
   std::string unit() const override { return "loss"; }
 };
