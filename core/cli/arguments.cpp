@@ -39,6 +39,18 @@ Arguments parseArguments(int argc, char** argv, int first,
       args.overrides.push_back(takeValue());
     } else if (name == "--out") {
       args.out_dir = takeValue();
+    } else if (name == "--jobs") {
+      const std::string text = takeValue();
+      std::size_t used = 0;
+      int jobs = 0;
+      try {
+        jobs = std::stoi(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || jobs < 1 || jobs > 256)
+        throw UsageError("--jobs expects a whole number from 1 to 256, got '" + text + "'");
+      args.jobs = jobs;
     } else if (name == "--against") {
       args.against = takeValue();
     } else if (name == "--displacement") {

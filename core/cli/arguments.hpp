@@ -20,6 +20,7 @@ struct Arguments {
   std::vector<std::string> overrides;       ///< --set a.b=VALUE (repeatable)
   std::optional<std::string> out_dir;       ///< --out DIR
   std::optional<std::string> against;       ///< --against PLUGIN (check-model)
+  int jobs = 1;                             ///< --jobs N (sweep)
   std::optional<std::string> displacement;  ///< --displacement X,Y[,Z] (check-model), m
   bool json = false;                        ///< --json
   bool realtime = false;                    ///< --realtime

@@ -12,5 +12,6 @@ int commandCheckModel(int argc, char** argv);
 int commandCompare(int argc, char** argv);
 int commandPlot(int argc, char** argv);
 int commandAffordance(int argc, char** argv);
+int commandSweep(int argc, char** argv);
 
 }  // namespace softafford::cli

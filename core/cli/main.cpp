@@ -23,6 +23,8 @@ constexpr const char* kUsage =
     "                      PNG figures of loss, strain, tracking error, actions over time\n"
     "  affordance CONFIG [--out DIR]\n"
     "                      rank the combinations of the candidate contacts (affordance:)\n"
+    "  sweep CONFIG [--out DIR] [--jobs N]\n"
+    "                      run every ranked combination; affordance vs strain (Spearman)\n"
     "  --version           print the version\n"
     "\n"
     "Each command takes --help. Exit status: 0 task achieved, 1 task not achieved,\n"
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
   if (command == "compare") return softafford::cli::commandCompare(argc, argv);
   if (command == "plot") return softafford::cli::commandPlot(argc, argv);
   if (command == "affordance") return softafford::cli::commandAffordance(argc, argv);
+  if (command == "sweep") return softafford::cli::commandSweep(argc, argv);
   std::fprintf(stderr, "softafford: unknown command '%s'\n\n%s", command.c_str(), kUsage);
   return 2;
 }

@@ -1,5 +1,7 @@
 #include "pipeline.hpp"
 
+#include <algorithm>
+
 #include "actuator_contacts.hpp"
 #include "config_anchor.hpp"
 #include "controller_reports.hpp"
@@ -117,6 +119,27 @@ void buildAffordance(Pipeline& p, PluginRegistry& registry, const Value& root) {
   }
 }
 
+/// affordance.enforce_action_sets: each contact's candidate action set (a contact that is no
+/// candidate is a ConfigError at its entry).
+std::vector<ActionSet> contactActionSets(const Pipeline& p, const Value& root) {
+  std::vector<ActionSet> sets;
+  const Value& contacts = root.at("contacts");
+  for (std::size_t j = 0; j < p.contact_nodes.size(); ++j) {
+    const auto& candidates = p.affordance_plan->candidates;
+    const auto it = std::find_if(candidates.begin(), candidates.end(),
+                                 [&](const Candidate& c) { return c.node == p.contact_nodes[j]; });
+    if (it == candidates.end()) {
+      const Value& at = contacts.isList() ? contacts.asList().at(j) : contacts;
+      throw at.error("contact node " + std::to_string(p.contact_nodes[j]) +
+                         " is no affordance candidate: affordance.enforce_action_sets needs "
+                         "every contact's action set",
+                     "pipeline");
+    }
+    sets.push_back(it->action_set);
+  }
+  return sets;
+}
+
 /// The controller, its limits, and the optional affordance metric.
 void buildController(Pipeline& p, PluginRegistry& registry, const Value& root) {
   auto note = pluginNoter(p);
@@ -130,6 +153,8 @@ void buildController(Pipeline& p, PluginRegistry& registry, const Value& root) {
   p.limits = readControlLimits(root);
 
   buildAffordance(p, registry, root);
+  if (p.affordance_plan && root.at("affordance").getBool("enforce_action_sets"))
+    p.limits.action_sets = contactActionSets(p, root);
 }
 
 /// `contacts: auto`: markers and features first, then the ranking's best combination, as a

@@ -109,6 +109,11 @@ std::shared_ptr<const ParameterSchema> pipelineSchema() {
     affordance->choice("linearization", std::vector<std::string>{"static", "step"})
         .defaultValue("static")
         .doc("the model's Jacobian the ranking uses (quasi-static equilibrium or one step)");
+    affordance->boolean("enforce_action_sets")
+        .defaultValue(false)
+        .doc(
+            "the run's contacts (all of them candidates) keep to their candidates' action sets: "
+            "the safety filter projects onto them, controllers get them (ControlLimits)");
     affordance->integer("max_combinations")
         .defaultValue(100000)
         .min(1)

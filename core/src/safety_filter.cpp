@@ -2,10 +2,16 @@
 
 #include <cstdio>
 
+#include "action_set_projection.hpp"
+
 namespace softafford::core {
 
-SafetyFilter::SafetyFilter(int dimension, int contacts, double max_norm)
-    : dimension_(dimension), contacts_(contacts), max_norm_(max_norm) {}
+SafetyFilter::SafetyFilter(int dimension, int contacts, double max_norm,
+                           std::vector<ActionSet> action_sets)
+    : dimension_(dimension),
+      contacts_(contacts),
+      max_norm_(max_norm),
+      action_sets_(std::move(action_sets)) {}
 
 SafetyVerdict SafetyFilter::apply(Vector& action) const {
   SafetyVerdict verdict;
@@ -23,6 +29,12 @@ SafetyVerdict SafetyFilter::apply(Vector& action) const {
   }
   for (int c = 0; c < contacts_; ++c) {
     auto displacement = action.segment(dimension_ * c, dimension_);
+    if (static_cast<std::size_t>(c) < action_sets_.size()) {
+      const Vector projected = projectOntoActionSet(action_sets_[c], displacement);
+      if ((projected - displacement).norm() > kCountTolerance * max_norm_)
+        ++verdict.clamped_contacts;
+      displacement = projected;
+    }
     const double norm = displacement.norm();
     if (norm > max_norm_) {
       displacement *= max_norm_ / norm;

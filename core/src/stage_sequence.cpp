@@ -42,7 +42,7 @@ StageSequence::StageSequence(Pipeline& p, const RunOptions& options, Logger& log
       sense_(*p.sensor, p.marker_rest, p.dimension, p.sensor_timeout),
       latch_(p.run.target_frames),
       features_(p.features),
-      safety_(p.dimension, p.contactCount(), p.limits.max_action_norm),
+      safety_(p.dimension, p.contactCount(), p.limits.max_action_norm, p.limits.action_sets),
       actuate_(p.actuators, p.dimension, p.contact_rest),
       model_(p.model.get(), logger) {
   timings_.reserve(p.max_steps);

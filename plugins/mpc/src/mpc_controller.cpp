@@ -102,6 +102,16 @@ MpcProblem MpcController::buildProblem(const ControlInput& input) {
   p.kappa_target = input.kappa_target;
   p.weights = input.weights;
   p.half_spaces = options_.half_spaces;
+  // The pipeline's per-contact action sets: their half-spaces, widened to contain an inward
+  // ball (the admissible set is then convex; the safety filter projects onto the exact one).
+  for (std::size_t j = 0; j < input.limits.action_sets.size(); ++j) {
+    const ActionSet& set = input.limits.action_sets[j];
+    for (std::size_t k = 0; k < set.halfspace_normals.size(); ++k) {
+      const Vector& n = set.halfspace_normals[k];
+      p.half_spaces.push_back(
+          {static_cast<int>(j), n, std::max(set.offset(k), set.inward_radius * n.norm())});
+    }
+  }
   if (input.limits.strain) {
     const StrainLimit& limit = *input.limits.strain;
     LinearStrain strain;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "softafford/action_set.hpp"
 #include "softafford/feature_function.hpp"
 #include "softafford/model_query.hpp"
 #include "softafford/strain.hpp"
@@ -27,6 +28,11 @@ namespace softafford {
 struct ControlLimits {
   double max_action_norm = 0.0;       ///< m per contact per step, the bound above (0: none)
   std::optional<StrainLimit> strain;  ///< limits.strain_limit, if the task sets one
+  /// Each contact's action set (l entries, contact order), or empty: none beyond
+  /// max_action_norm. Set when the pipeline's contacts are affordance candidates and
+  /// `affordance.enforce_action_sets` is true; the safety filter projects every contact's
+  /// displacement onto its set (a controller may plan within it, e.g. mpc's half-planes).
+  std::vector<ActionSet> action_sets;
 };
 
 /// Everything a controller may use in one step. Sizes: d dimension, e markers, l contacts,

@@ -18,7 +18,8 @@
 //    (FeatureFunction); Controller::predictedFeatures(), metricNames(), lastMetrics().
 // 4: ActionSet (action_set.hpp) gains half-space offsets and an inward radius.
 // 5: AffordanceScore gains area_metric and per_contact.
-// 6: DeformationModel::providesContactJacobians() and contactJacobians() (optional).
+// 6: DeformationModel::providesContactJacobians() and contactJacobians() (optional);
+//    ControlLimits::action_sets.
 #define SOFTAFFORD_ABI_VERSION 6
 #endif
 
