@@ -1,0 +1,19 @@
+# `minkowski` affordance metric (paper Sec. III-C, eqs. 20-29): exact support functions of
+# the action sets, K-vertex approximations aggregated by Minkowski sums (CGAL), the area
+# metric. See docs/plugins/minkowski.md. CGAL is confined to src/convex_sets_cgal.cpp (about
+# 28 s to compile); nothing else includes it.
+find_package(CGAL REQUIRED)
+add_library(softafford_minkowski_cgal STATIC src/convex_sets_cgal.cpp)
+target_link_libraries(softafford_minkowski_cgal PUBLIC SoftAfford::sdk PRIVATE CGAL::CGAL)
+add_library(softafford_minkowski_impl STATIC
+  src/action_set_support.cpp
+  src/manipulability.cpp
+  src/minkowski_evaluation.cpp
+  src/minkowski_metric.cpp)
+target_link_libraries(softafford_minkowski_impl PUBLIC SoftAfford::sdk softafford_minkowski_cgal)
+target_include_directories(softafford_minkowski_impl PUBLIC src)
+set_target_properties(softafford_minkowski_impl softafford_minkowski_cgal PROPERTIES
+                      POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON)
+softafford_add_plugin(minkowski SOURCES src/plugin.cpp LIBRARIES softafford_minkowski_impl)
+# tests/ (GoogleTest) is added by tests/CMakeLists.txt as the test group of this plugin.
