@@ -20,6 +20,8 @@ constexpr const char* kHelp =
     "                      log has the tracking_error column)\n"
     "  actions.png         |a_c| per contact c and step (mm)\n"
     "  overview.png        the four panels in one figure (as the paper's Fig. 8)\n"
+    "A `softafford sweep` directory (with sweep.csv) draws sweep.png instead: affordance\n"
+    "against final total strain, the fit strain = a / affordance + b, rho, p (Fig. 12).\n"
     "Runs Debian's /usr/bin/python3 with matplotlib (Agg backend; package python3-matplotlib,\n"
     "scripts/install-deps), or the interpreter named by $SOFTAFFORD_PYTHON.\n"
     "Exit status 0; 2 for a missing run directory, summary.json or log.csv, or a missing\n"

@@ -1,15 +1,20 @@
 """Figures of SoftAfford runs over time, several runs overlaid (run by `softafford plot`).
 
 usage: plot_runs.py --out DIR (--run LOG_CSV LABEL STRAIN_MAX STRAIN_MIN MEASURE)...
+       plot_runs.py --out DIR (--sweep SWEEP_DIR LABEL)...
 
 STRAIN_MAX and STRAIN_MIN are the run's limits.strain_limit bounds ("none" without a limit),
 MEASURE its strain measure. Writes DIR/loss.png, DIR/max_strain.png, DIR/tracking_error.png
 (when a log has the tracking_error column), DIR/actions.png and DIR/overview.png, and prints
-each file written. Exit status 2 for bad input or a missing matplotlib, 1 for other failures.
+each file written. With --sweep (a `softafford sweep` directory: sweep.csv, summary.json):
+DIR/sweep.png, the estimated affordance against the final total strain of every run
+(converged filled, others hollow) with the reciprocal fit strain = a / affordance + b and
+Spearman's rho, p and the fit's RMSE (paper Fig. 12), one panel per sweep. Exit status 2 for bad input or a missing matplotlib, 1 for other failures.
 Standard library and matplotlib only (Debian's python3-matplotlib), Agg backend.
 """
 
 import csv
+import json
 import math
 import os
 import re
@@ -26,7 +31,7 @@ def fail(message):
 
 
 def parse_arguments(argv):
-    out_dir, runs, i = None, [], 0
+    out_dir, runs, sweeps, i = None, [], [], 0
     while i < len(argv):
         if argv[i] == "--out" and i + 1 < len(argv):
             out_dir = argv[i + 1]
@@ -37,12 +42,63 @@ def parse_arguments(argv):
                          "strain_max": None if strain_max == "none" else float(strain_max),
                          "strain_min": None if strain_min == "none" else float(strain_min)})
             i += 6
+        elif argv[i] == "--sweep" and i + 2 < len(argv):
+            sweeps.append({"dir": argv[i + 1], "label": argv[i + 2]})
+            i += 3
         else:
             fail("unexpected argument %r (usage: --out DIR (--run LOG LABEL MAX MIN MEASURE)...)"
                  % argv[i])
-    if out_dir is None or not runs:
-        fail("expected --out DIR and at least one --run")
-    return out_dir, runs
+    if out_dir is None or not (runs or sweeps) or (runs and sweeps):
+        fail("expected --out DIR and at least one --run, or at least one --sweep")
+    return out_dir, runs, sweeps
+
+
+def read_sweep(sweep):
+    table = os.path.join(sweep["dir"], "sweep.csv")
+    try:
+        with open(table, newline="") as f:
+            rows = list(csv.DictReader(f))
+        with open(os.path.join(sweep["dir"], "summary.json")) as f:
+            sweep["summary"] = json.load(f)
+    except (OSError, ValueError) as e:
+        fail("cannot read the sweep in %s: %s" % (sweep["dir"], e))
+    sweep["rows"] = [(float(r["affordance"]), number(r["final_total_strain"]),
+                      r["converged"] == "1") for r in rows]
+    return sweep
+
+
+def draw_sweeps(plt, out_dir, sweeps):
+    fig, axes = plt.subplots(1, len(sweeps), figsize=(5.5 * len(sweeps), 4.5), squeeze=False)
+    for ax, sweep in zip(axes.flat, sweeps):
+        s = sweep["summary"]
+        done = [(a, e) for a, e, c in sweep["rows"] if c]
+        other = [(a, e) for a, e, c in sweep["rows"] if not c]
+        if done:
+            ax.scatter([a for a, _ in done], [e for _, e in done], s=14, label="converged")
+        if other:
+            ax.scatter([a for a, _ in other], [e for _, e in other], s=14,
+                       facecolors="none", edgecolors="gray", label="not converged")
+        a, b = s.get("fit_a"), s.get("fit_b")
+        if done and a is not None and b is not None:
+            lo = min(x for x, _ in done)
+            hi = max(x for x, _ in done)
+            xs = [lo + (hi - lo) * k / 100.0 for k in range(101)]
+            ax.plot(xs, [a / x + b for x in xs], color="red",
+                    label="fit %.3g / x + %.3g" % (a, b))
+        ax.set_title("%s: rho %s, p %s, rmse %s" % (
+            sweep["label"], "%.3f" % s["spearman_rho"] if s.get("spearman_rho") is not None
+            else "-", "%.2g" % s["spearman_p"] if s.get("spearman_p") is not None else "-",
+            "%.2g" % s["fit_rmse"] if s.get("fit_rmse") is not None else "-"),
+            fontsize="small")
+        ax.set_xlabel("estimated affordance")
+        ax.set_ylabel("final total strain energy (%s)" % s.get("strain_unit", ""))
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize="x-small")
+    fig.tight_layout()
+    path = os.path.join(out_dir, "sweep.png")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(path)
 
 
 def number(text):
@@ -138,7 +194,7 @@ def draw_actions(ax, runs, colors):
 
 
 def main():
-    out_dir, runs = parse_arguments(sys.argv[1:])
+    out_dir, runs, sweeps = parse_arguments(sys.argv[1:])
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -146,6 +202,10 @@ def main():
     except ImportError as e:
         fail("matplotlib is not available to %s (%s): install Debian's python3-matplotlib "
              "(scripts/install-deps)" % (sys.executable, e))
+    if sweeps:
+        os.makedirs(out_dir, exist_ok=True)
+        draw_sweeps(plt, out_dir, [read_sweep(sweep) for sweep in sweeps])
+        return 0
     runs = [read_log(run) for run in runs]
     colors = [plt.get_cmap("tab10")(i % 10) for i in range(len(runs))]
     has_tracking = any(run["tracking_error"] is not None for run in runs)

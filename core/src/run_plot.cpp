@@ -70,8 +70,18 @@ std::string plotLabel(const RunRecord& run) {
 
 int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_dir) {
   std::vector<RunRecord> runs;
+  std::vector<std::string> sweeps;
   std::vector<Diagnostic> errors;
   for (const auto& dir : run_dirs) {
+    if (fs::exists(fs::path(dir) / "sweep.csv")) {
+      sweeps.push_back(dir);
+      if (!fs::exists(fs::path(dir) / "summary.json"))
+        errors.push_back(fileError((fs::path(dir) / "summary.json").string(),
+                                   "expected the sweep's summary.json: not found")
+                             .diagnostics()
+                             .front());
+      continue;
+    }
     try {
       runs.push_back(readRunRecord(dir));
       if (!runs.back().has_log)
@@ -83,6 +93,8 @@ int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_di
     }
   }
   if (!errors.empty()) throw ConfigError(errors);
+  if (!sweeps.empty() && !runs.empty())
+    throw fileError(sweeps.front(), "expected sweep directories or run directories, not both");
 
   const std::string python = plotInterpreter();
   if (access(python.c_str(), X_OK) != 0)
@@ -101,6 +113,9 @@ int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_di
 
   // -I: isolated mode, no PYTHONPATH or user site-packages of another Python leaking in.
   std::vector<std::string> args = {python, "-I", script, "--out", out_dir};
+  for (const auto& sweep : sweeps)
+    args.insert(args.end(),
+                {"--sweep", sweep, fs::path(sweep).lexically_normal().filename().string()});
   for (const auto& run : runs) {
     args.insert(args.end(), {"--run", (fs::path(run.dir) / "log.csv").string(), plotLabel(run),
                              optionalText(run.strain_limit), optionalText(run.strain_limit_min),

@@ -27,6 +27,9 @@ std::string plotLabel(const RunRecord& run);
 /// ConfigError for a missing run directory, summary.json or log.csv, a missing interpreter
 /// or script, and when the interpreter has no matplotlib (the script's exit status 2);
 /// RuntimeFault when the script fails otherwise.
+/// A directory with a sweep.csv is a `softafford sweep`'s: sweep directories (not mixed with
+/// runs) are drawn into out_dir/sweep.png instead, affordance against final total strain
+/// with the reciprocal fit (paper Fig. 12).
 int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_dir);
 
 }  // namespace softafford::core
