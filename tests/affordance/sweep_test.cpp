@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -160,6 +161,12 @@ TEST(SweepCli, SubsetRunsEveryPairAndItsStatisticsMatchItsTable) {
   EXPECT_NE(again.out.find("15 combinations, 10 done, 5 to run"), std::string::npos) << again.out;
   EXPECT_EQ(core::readSweepTable(dir + "/sweep.csv").size(), 15u);
   EXPECT_NEAR(test::readJson(dir + "/summary.json")["spearman_rho"].as<double>(), rho, 1e-12);
+
+  // `softafford plot` on the sweep directory draws the scatter (Fig. 12).
+  if (!std::filesystem::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  const test::CliResult plot = test::runCli({"plot", dir, "--out", dir + "/plots"});
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  EXPECT_GT(std::filesystem::file_size(dir + "/plots/sweep.png"), 10000u);
 }
 
 }  // namespace
