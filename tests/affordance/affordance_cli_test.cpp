@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <ostream>
 #include <regex>
 #include <sstream>
 
@@ -64,6 +65,10 @@ struct BadCase {
   const char* key;      // the located key path
   const char* message;  // part of the message
 };
+
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class AffordanceBadInput : public testing::TestWithParam<BadCase> {};
 
