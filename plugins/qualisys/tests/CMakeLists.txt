@@ -3,9 +3,11 @@
 include(GoogleTest)
 find_package(Threads REQUIRED)
 
-add_library(softafford_fake_qtm STATIC fake_qtm.cpp)
-target_include_directories(softafford_fake_qtm PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(softafford_fake_qtm PUBLIC Threads::Threads)
+if(NOT TARGET softafford_fake_qtm)  # tests/fakes may have added it (it is added first)
+  add_library(softafford_fake_qtm STATIC fake_qtm.cpp)
+  target_include_directories(softafford_fake_qtm PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(softafford_fake_qtm PUBLIC Threads::Threads)
+endif()
 
 add_executable(qualisys_parser_test qtm_packet_test.cpp qtm_labels_test.cpp)
 target_link_libraries(qualisys_parser_test PRIVATE softafford_qualisys_parser softafford_fake_qtm

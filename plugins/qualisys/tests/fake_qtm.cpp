@@ -117,7 +117,9 @@ std::vector<std::uint8_t> qtmData3D(std::uint32_t frame, std::int64_t timestamp_
 }
 
 FakeQtm::FakeQtm(FakeQtmOptions options)
-    : options_(std::move(options)), occluded_(options_.labels.size(), false) {
+    : options_(std::move(options)),
+      occluded_(options_.labels.size(), false),
+      positions_mm_(options_.positions_mm) {
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
   if (listen_fd_ < 0) throw std::runtime_error("fake QTM: socket() failed");
   const int one = 1;
@@ -146,6 +148,10 @@ FakeQtm::~FakeQtm() {
 void FakeQtm::setOccluded(int label, bool occluded) {
   std::lock_guard lock(mutex_);
   occluded_.at(static_cast<std::size_t>(label)) = occluded;
+}
+void FakeQtm::setPositions(std::vector<std::array<float, 3>> positions_mm) {
+  std::lock_guard lock(mutex_);
+  positions_mm_ = std::move(positions_mm);
 }
 void FakeQtm::setStalled(bool stalled) {
   std::lock_guard lock(mutex_);
@@ -255,9 +261,10 @@ bool FakeQtm::handle(int fd, const std::string& command, bool& streaming, double
 }
 
 std::vector<std::uint8_t> FakeQtm::frame() {
-  std::vector<std::array<float, 3>> markers = options_.positions_mm;
+  std::vector<std::array<float, 3>> markers;
   {
     std::lock_guard lock(mutex_);
+    markers = positions_mm_;
     for (std::size_t i = 0; i < markers.size() && i < occluded_.size(); ++i)
       if (occluded_[i]) markers[i].fill(std::numeric_limits<float>::quiet_NaN());
   }

@@ -4,7 +4,8 @@
 // a 3DNoLabels component (skipped by clients) followed by a 3D component of every label.
 // Its encoder is written independently of the client's parser.
 //
-// Fault injection (thread-safe, takes effect at the next frame): occluded labels (NaN),
+// Positions can be replaced while streaming (setPositions). Fault injection (thread-safe,
+// takes effect at the next frame): occluded labels (NaN),
 // stall (no frames, connection kept), disconnect after N frames, raw packets sent in place
 // of frames (malformed, short, oversized), an Event before every reply, headers split in two
 // writes.
@@ -51,6 +52,9 @@ class FakeQtm {
   int port() const { return port_; }
 
   void setOccluded(int label, bool occluded);
+  /// Replaces the positions streamed from the next frame on (one per label, mm, QTM's global
+  /// frame): a simulated tissue behind the fake (tests/fakes/bench_tissue.hpp) moves them.
+  void setPositions(std::vector<std::array<float, 3>> positions_mm);
   void setStalled(bool stalled);
   void stallAfter(std::uint64_t frames);       ///< stall once this many frames were sent in all
   void disconnectAfter(std::uint64_t frames);  ///< drop the connection after N more frames
@@ -80,6 +84,7 @@ class FakeQtm {
   std::atomic<std::uint64_t> frames_sent_{0};
   mutable std::mutex mutex_;  // guards the fault settings and the command log
   std::vector<bool> occluded_;
+  std::vector<std::array<float, 3>> positions_mm_;
   bool stalled_ = false;
   std::uint64_t stall_after_ = UINT64_MAX;
   std::uint64_t disconnect_at_ = UINT64_MAX;

@@ -1,0 +1,131 @@
+// The hardware pipelines of configs/hardware/ end to end against the fakes: `softafford run
+// FILE --realtime` with `--set` pointing its qualisys sensor and both ur arms at loopback
+// (bench_rig.hpp). The fake arms move to the driver's targets, the phantom behind them
+// (bench_tissue.hpp: a sim_tissue world stepped from the arms' poses) deforms, and the fake
+// QTM streams its markers back: the loop closes through both drivers and both protocols.
+// Asserted: the task is achieved, on the measured features (summary.json) and on the
+// phantom's true markers; the arms moved in their own base frames and were stopped.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bench_rig.hpp"
+#include "cli_runner.hpp"
+
+namespace softafford::fakes {
+namespace {
+
+struct BenchRun {
+  test::CliResult cli;
+  YAML::Node summary;
+  std::string out;
+};
+
+std::vector<double> asVector(const YAML::Node& node) {
+  return node.as<std::vector<double>>();
+}
+
+BenchRun runOnBench(BenchRig& rig, const std::string& config, const std::string& name) {
+  BenchRun run;
+  run.out = test::freshDir(name) + "/run";
+  std::vector<std::string> args = {"run", std::string(CONFIG_DIR) + "/" + config, "--realtime",
+                                   "--out", run.out};
+  for (const std::string& a : rig.loopbackOverrides()) args.push_back(a);
+  run.cli = test::runCli(args, 300);
+  run.summary = test::readJson(run.out + "/summary.json");
+  return run;
+}
+
+bool stopped(const FakeUrController& arm) {
+  return arm.waitFor([&] { return arm.armStop().has_value(); }, 10.0);
+}
+
+TEST(BenchPipeline, MultiPointReachesThePatternThroughQualisysAndTwoUrArms) {
+  BenchRig rig(std::string(CONFIG_DIR) + "/multi_point_bench.yaml",
+               std::string(FAKES_DIR) + "/bench_tissue_3d.yaml");
+  const BenchRun run = runOnBench(rig, "multi_point_bench.yaml", "bench-multi-point");
+  ASSERT_EQ(run.cli.status, 0) << run.cli.out << run.cli.err;
+  const YAML::Node& s = run.summary;
+  EXPECT_EQ(s["stop_reason"].as<std::string>(), "feature_error_below") << run.cli.err;
+  const int steps = s["steps"].as<int>();
+  std::printf("multi_point_bench: %d steps, %d phantom updates, final loss %g\n", steps,
+              rig.tissue->updates(), s["final_loss"].as<double>());
+  // Measured 34 steps (the same plant simulated without the hardware path: 35).
+  EXPECT_GT(steps, 15);
+  EXPECT_LT(steps, 70);
+  // The phantom's true markers (no mocap noise) at the pattern: the stop bound is 0.1 mm on
+  // the measured markers (10 um noise); measured worst 1.4e-5 m, bound 1.5e-4.
+  const std::vector<double> target = asVector(s["target_kappa"]);
+  const Vector truth = rig.tissue->trueMarkers();
+  ASSERT_EQ(truth.size(), 12);
+  double worst = 0.0;
+  for (Index i = 0; i < 12; ++i) worst = std::max(worst, std::abs(truth[i] - target[i]));
+  std::printf("multi_point_bench: phantom's worst marker coordinate error %.3g m\n", worst);
+  EXPECT_LT(worst, 1.5e-4);
+  // Both arms followed, and were stopped by the run's end.
+  ASSERT_TRUE(stopped(*rig.arms[0]));
+  ASSERT_TRUE(stopped(*rig.arms[1]));
+  EXPECT_EQ(rig.arms[0]->armStop()->reason, "stop command");
+  EXPECT_EQ(rig.arms[1]->armStop()->reason, "stop command");
+}
+
+TEST(BenchPipeline, PretensionStretchesByFifteenPercentThroughQualisysAndTwoUrArms) {
+  BenchRig rig(std::string(CONFIG_DIR) + "/pretension_bench.yaml",
+               std::string(FAKES_DIR) + "/bench_tissue_2d.yaml");
+  const Vector rest = rig.markerRest();
+  const BenchRun run = runOnBench(rig, "pretension_bench.yaml", "bench-pretension");
+  ASSERT_EQ(run.cli.status, 0) << run.cli.out << run.cli.err;
+  const YAML::Node& s = run.summary;
+  EXPECT_EQ(s["stop_reason"].as<std::string>(), "feature_error_below") << run.cli.err;
+  const int steps = s["steps"].as<int>();
+  const Vector truth = rig.tissue->trueMarkers();
+  const double d0 = (rest.segment(2, 2) - rest.segment(0, 2)).norm();
+  const double d = (truth.segment(2, 2) - truth.segment(0, 2)).norm();
+  std::printf("pretension_bench: %d steps, %d phantom updates, true stretch %.5f\n", steps,
+              rig.tissue->updates(), d / d0);
+  // Measured 113 steps (the same plant simulated without the hardware path: 111).
+  EXPECT_GT(steps, 60);
+  EXPECT_LT(steps, 250);
+  // x 1.15 of the distance (target latched from the mean of 10 noisy frames): the stop bound
+  // 0.1 mm is 0.0054 of the 18.4 mm rest distance; measured 1.15077, bound 0.006.
+  EXPECT_NEAR(d / d0, 1.15, 0.006);
+  // Both markers on the line through their rest positions (stop bound 0.1 mm + noise).
+  const Eigen::Vector2d a = rest.segment(0, 2), u = (rest.segment(2, 2) - a).normalized();
+  for (int m = 0; m < 2; ++m) {
+    const Eigen::Vector2d r = truth.segment(2 * m, 2) - a;
+    EXPECT_LT(std::abs(u.x() * r.y() - u.y() * r.x()), 1.5e-4) << "marker " << m;
+  }
+  ASSERT_TRUE(stopped(*rig.arms[0]));
+  ASSERT_TRUE(stopped(*rig.arms[1]));
+}
+
+}  // namespace
+}  // namespace softafford::fakes
+
+namespace softafford::fakes {
+namespace {
+
+// A wrong calibration is caught before any motion: arm 1's tissue_to_base off by 10 mm puts
+// its contact's rest position 10 mm from where its TCP is (rest_tolerance 5 mm): start()
+// fails, exit status 3, no arm got a follow command.
+TEST(BenchPipeline, AMiscalibratedArmIsRefusedAtStartBeforeAnyMotion) {
+  BenchRig rig(std::string(CONFIG_DIR) + "/multi_point_bench.yaml",
+               std::string(FAKES_DIR) + "/bench_tissue_3d.yaml");
+  std::vector<std::string> args = {"run",
+                                   std::string(CONFIG_DIR) + "/multi_point_bench.yaml",
+                                   "--realtime",
+                                   "--out",
+                                   test::freshDir("bench-miscalibrated") + "/run",
+                                   "--set",
+                                   "actuators[1].tissue_to_base.translation=[0.432, 0.33, 0.30]"};
+  for (const std::string& a : rig.loopbackOverrides()) args.push_back(a);
+  const test::CliResult r = test::runCli(args, 120);
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("from the contact's rest position"), std::string::npos) << r.err;
+  for (const auto& arm : rig.arms)
+    for (const InputUpdate& u : arm->updates()) EXPECT_NE(u.mode, 1);
+  EXPECT_EQ(rig.tissue->updates(), 0);
+}
+
+}  // namespace
+}  // namespace softafford::fakes
