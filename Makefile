@@ -18,8 +18,9 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# FUZZ_SECONDS per fuzz target (scripts/fuzz: a clang + libFuzzer build of tests/fuzz, about
-# 1.5 min to build and 3 x FUZZ_SECONDS to run); FUZZ_SECONDS=0 skips it.
+# FUZZ_SECONDS per fuzz target (scripts/fuzz: a clang + libFuzzer build of tests/fuzz and of the
+# QTM and RTDE packet parsers, about 1.5 min to build and 5 x FUZZ_SECONDS to run);
+# FUZZ_SECONDS=0 skips it.
 FUZZ_SECONDS ?= 25
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 600

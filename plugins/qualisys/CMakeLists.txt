@@ -17,7 +17,9 @@ softafford_add_plugin(qualisys SOURCES src/plugin.cpp LIBRARIES softafford_quali
 
 # libFuzzer target for the parsers: built in the project's fuzz configuration
 # (-DSOFTAFFORD_FUZZ=ON with clang, top-level CMakeLists.txt), then
-# build-fuzz/bin/fuzz_qtm_packet -max_total_time=60.
+# build-fuzz/bin/fuzz_qtm_packet -max_total_time=60 (scripts/fuzz qtm_packet: seeds in
+# fuzz/corpus, written by fuzz/make_corpus.py; the normal build replays them, ctest
+# fuzz.replay.qtm_packet).
 if(SOFTAFFORD_FUZZ)
   add_executable(fuzz_qtm_packet fuzz/fuzz_qtm_packet.cpp)
   target_link_options(fuzz_qtm_packet PRIVATE -fsanitize=fuzzer)

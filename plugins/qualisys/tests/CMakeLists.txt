@@ -20,6 +20,16 @@ target_link_libraries(qualisys_source_test PRIVATE softafford_qualisys_impl soft
 gtest_discover_tests(qualisys_source_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120)
 
+# The fuzz target over its seed corpus with the normal compiler (scripts/fuzz fuzzes it).
+if(NOT SOFTAFFORD_FUZZ)
+  add_executable(fuzz_qtm_packet_replay "${PROJECT_SOURCE_DIR}/plugins/qualisys/fuzz/fuzz_qtm_packet.cpp"
+                 "${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp")
+  target_link_libraries(fuzz_qtm_packet_replay PRIVATE softafford_qualisys_parser)
+  add_test(NAME fuzz.replay.qtm_packet
+           COMMAND fuzz_qtm_packet_replay "${PROJECT_SOURCE_DIR}/plugins/qualisys/fuzz/corpus")
+  set_tests_properties(fuzz.replay.qtm_packet PROPERTIES TIMEOUT 120)
+endif()
+
 # End to end: the CLI with the qualisys plugin and the runtime tests' actuator/feature/
 # controller plugins, against the fake.
 # (tests/runtime builds those plugins; tests/CMakeLists.txt adds it before the plugins' tests.)

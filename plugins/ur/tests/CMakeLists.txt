@@ -16,6 +16,16 @@ foreach(name ur_protocol_test ur_frames_test ur_actuator_test)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endforeach()
 
+# The fuzz target over its seed corpus with the normal compiler (scripts/fuzz fuzzes it).
+if(NOT SOFTAFFORD_FUZZ)
+  add_executable(fuzz_rtde_stream_replay "${PROJECT_SOURCE_DIR}/plugins/ur/fuzz/fuzz_rtde_stream.cpp"
+                 "${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp")
+  target_link_libraries(fuzz_rtde_stream_replay PRIVATE softafford_ur_protocol)
+  add_test(NAME fuzz.replay.rtde_stream
+           COMMAND fuzz_rtde_stream_replay "${CMAKE_CURRENT_SOURCE_DIR}/corpus/rtde")
+  set_tests_properties(fuzz.replay.rtde_stream PROPERTIES TIMEOUT 120)
+endif()
+
 # CLI runs need the runtime group's test plugins (tests/CMakeLists.txt adds tests/runtime
 # before the plugins' tests).
 if(NOT TARGET softafford_plugin_test_sensor)

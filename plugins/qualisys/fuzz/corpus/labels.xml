@@ -1,0 +1,1 @@
+<QTM_Parameters_Ver_1.28><The_3D><AxisUpwards>+Z</AxisUpwards><Labels>2</Labels><Label><Name>left</Name><RGBColor>255</RGBColor></Label><Label><Name>right</Name><RGBColor>0</RGBColor></Label></The_3D></QTM_Parameters_Ver_1.28>
