@@ -6,6 +6,7 @@ add_library(softafford_qualisys_parser STATIC src/qtm_packet.cpp src/qtm_labels.
 target_include_directories(softafford_qualisys_parser PUBLIC src)
 set_target_properties(softafford_qualisys_parser PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(softafford_qualisys_impl STATIC
+  src/marker_association.cpp
   src/qtm_connection.cpp
   src/qualisys_schema.cpp
   src/qualisys_source.cpp)

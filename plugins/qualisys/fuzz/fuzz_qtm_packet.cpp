@@ -16,9 +16,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   PacketHeader header;
   (void)parseHeader(bytes, header);
   DataFrame frame;
-  if (!parseDataPacket(bytes, frame) && frame.has_3d) {
-    // Accepted: the markers must lie inside the input (12 bytes each at least).
-    if (frame.markers.size() * 12 > size) __builtin_trap();
+  if (!parseDataPacket(bytes, frame)) {
+    // Accepted: the markers must lie inside the input (12 bytes each at least; unlabelled
+    // ones 16).
+    if (frame.has_3d && frame.markers.size() * 12 > size) __builtin_trap();
+    if (frame.has_3d_no_labels && frame.unlabelled.size() * 16 > size) __builtin_trap();
   }
   (void)bodyText(bytes);
   (void)parseEventBody(bytes);

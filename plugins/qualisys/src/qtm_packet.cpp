@@ -48,6 +48,8 @@ class Cursor {
 
 constexpr std::uint32_t kComponent3D = 1;
 constexpr std::uint32_t kComponent3DRes = 9;
+constexpr std::uint32_t kComponent3DNoLabels = 2;
+constexpr std::uint32_t kComponent3DNoLabelsRes = 10;
 constexpr std::size_t kComponentHeader = 8;  // u32 size, u32 type
 constexpr std::size_t k3DHeader = 8;         // u32 count, u16 drop rate, u16 out-of-sync
 
@@ -55,28 +57,57 @@ std::string str(const char* what, std::size_t value) {
   return std::string(what) + " " + std::to_string(value);
 }
 
+bool isLabelled(std::uint32_t type) {
+  return type == kComponent3D || type == kComponent3DRes;
+}
+bool isUnlabelled(std::uint32_t type) {
+  return type == kComponent3DNoLabels || type == kComponent3DNoLabelsRes;
+}
+
+// One 3D-family component (header included): the labelled list into out.markers, or the
+// unlabelled one (with ids) into out.unlabelled.
 std::optional<std::string> parse3D(std::span<const std::uint8_t> comp, std::uint32_t type,
                                    DataFrame& out, const ParseLimits& limits) {
+  const bool labelled = isLabelled(type);
+  const char* name = labelled ? "3D" : "3DNoLabels";
   Cursor c(comp, kComponentHeader);
   std::uint32_t count = 0;
-  if (!c.u32(count) || !c.u16(out.drop_rate_2d) || !c.u16(out.out_of_sync_rate))
-    return str("3D component shorter than its header:", comp.size());
+  std::uint16_t drop_rate = 0, out_of_sync = 0;
+  if (!c.u32(count) || !c.u16(drop_rate) || !c.u16(out_of_sync))
+    return std::string(name) + str(" component shorter than its header:", comp.size());
   if (count > limits.max_markers)
-    return str("3D marker count", count) + " exceeds the limit " +
+    return std::string(name) + str(" marker count", count) + " exceeds the limit " +
            std::to_string(limits.max_markers);
-  const std::size_t per_marker = type == kComponent3DRes ? 16 : 12;
+  // 3D: x y z; 3DRes: + residual; 3DNoLabels: x y z id; 3DNoLabelsRes: + residual.
+  const std::size_t per_marker = type == kComponent3D              ? 12
+                                 : type == kComponent3DNoLabelsRes ? 20
+                                                                   : 16;
   const std::size_t need = static_cast<std::size_t>(count) * per_marker;  // no overflow: bounded
   if (need > c.remaining())
-    return str("3D component of", comp.size()) + " bytes cannot hold " + std::to_string(count) +
-           " markers of " + std::to_string(per_marker) + " bytes";
-  out.markers.resize(count);
-  for (auto& m : out.markers) {
-    c.f32(m.x);
-    c.f32(m.y);
-    c.f32(m.z);
-    if (per_marker == 16) c.skip(4);  // residual
+    return std::string(name) + str(" component of", comp.size()) + " bytes cannot hold " +
+           std::to_string(count) + " markers of " + std::to_string(per_marker) + " bytes";
+  if (labelled) {
+    out.drop_rate_2d = drop_rate;
+    out.out_of_sync_rate = out_of_sync;
+    out.markers.resize(count);
+    for (auto& m : out.markers) {
+      c.f32(m.x);
+      c.f32(m.y);
+      c.f32(m.z);
+      if (per_marker == 16) c.skip(4);  // residual
+    }
+    out.has_3d = true;
+  } else {
+    out.unlabelled.resize(count);
+    for (auto& m : out.unlabelled) {
+      c.f32(m.x);
+      c.f32(m.y);
+      c.f32(m.z);
+      c.u32(m.id);
+      if (per_marker == 20) c.skip(4);  // residual
+    }
+    out.has_3d_no_labels = true;
   }
-  out.has_3d = true;
   return std::nullopt;
 }
 
@@ -111,7 +142,9 @@ std::optional<std::string> parseDataPacket(std::span<const std::uint8_t> bytes, 
     return str("component count", components) + " exceeds the limit " +
            std::to_string(limits.max_components);
   out.has_3d = false;
+  out.has_3d_no_labels = false;
   out.markers.clear();
+  out.unlabelled.clear();
   for (std::uint32_t i = 0; i < components; ++i) {
     const std::size_t start = c.pos();
     std::uint32_t size = 0, type = 0;
@@ -122,9 +155,11 @@ std::optional<std::string> parseDataPacket(std::span<const std::uint8_t> bytes, 
     if (size > bytes.size() - start)
       return str("component size", size) + " runs past the end of the packet (" +
              std::to_string(bytes.size() - start) + " bytes left)";
-    if ((type == kComponent3D || type == kComponent3DRes) && !out.has_3d) {
+    if ((isLabelled(type) && !out.has_3d) || (isUnlabelled(type) && !out.has_3d_no_labels)) {
       if (size < kComponentHeader + k3DHeader)
-        return str("3D component shorter than its header:", size);
+        return str(isLabelled(type) ? "3D component shorter than its header:"
+                                    : "3DNoLabels component shorter than its header:",
+                   size);
       if (auto error = parse3D(bytes.subspan(start, size), type, out, limits)) return error;
     }
     c = Cursor(bytes, start + size);

@@ -46,6 +46,13 @@ struct Marker3D {
   float x = 0.f, y = 0.f, z = 0.f;
 };
 
+/// One unlabelled 3D marker (3DNoLabels): mm, QTM's global frame, and QTM's id for it (a
+/// trajectory id [U]). The list holds only the markers seen in the frame.
+struct UnlabelledMarker {
+  float x = 0.f, y = 0.f, z = 0.f;
+  std::uint32_t id = 0;
+};
+
 /// The parts of a Data packet this client uses.
 struct DataFrame {
   std::int64_t timestamp_us = 0;   ///< QTM's capture timestamp (microseconds)
@@ -54,6 +61,8 @@ struct DataFrame {
   std::uint16_t drop_rate_2d = 0;  ///< from the 3D component header
   std::uint16_t out_of_sync_rate = 0;
   std::vector<Marker3D> markers;  ///< labelled markers, in the order of the 3D labels
+  bool has_3d_no_labels = false;  ///< a 3DNoLabels (or 3DNoLabelsRes) component was present
+  std::vector<UnlabelledMarker> unlabelled;  ///< its markers, in QTM's order
 };
 
 /// Parses the 8-byte header at the start of `bytes`. nullopt on success, else the error
@@ -62,7 +71,8 @@ std::optional<std::string> parseHeader(std::span<const std::uint8_t> bytes, Pack
                                        const ParseLimits& limits = {});
 
 /// Parses one whole Data packet (header included): the size field must equal bytes.size().
-/// Reads the first 3D or 3DRes component and skips every other component by its size.
+/// Reads the first 3D or 3DRes component and the first 3DNoLabels or 3DNoLabelsRes component,
+/// and skips every other component by its size.
 /// nullopt on success, else the error; `out` is unspecified after an error.
 std::optional<std::string> parseDataPacket(std::span<const std::uint8_t> bytes, DataFrame& out,
                                            const ParseLimits& limits = {});

@@ -8,8 +8,22 @@ std::shared_ptr<const ParameterSchema> qualisysSchema() {
     s->string("host").defaultValue("127.0.0.1").doc("QTM RT server address (name or IP)");
     s->integer("port").defaultValue(22223).range(1, 65535).doc(
         "QTM RT little-endian port (QTM's base port + 1)");
-    s->any("labels").required().doc(
-        "QTM 3D label of each pipeline marker, in pipeline order (a list of strings)");
+    s->any("labels").optional().doc(
+        "QTM 3D label of each pipeline marker, in pipeline order (a list of strings); required "
+        "with component 3D, not allowed with 3DNoLabels");
+    s->choice("component", {"3D", "3DNoLabels"})
+        .defaultValue("3D")
+        .doc(
+            "3D: labelled markers (QTM's AIM labels, mapped by `labels`); 3DNoLabels: unlabelled "
+            "markers, each pipeline marker taking the nearest one within association_gate of "
+            "where it was last seen (its rest position first)");
+    s->real("association_gate")
+        .defaultValue(0.005)
+        .greaterThan(0)
+        .unit("m")
+        .doc(
+            "3DNoLabels: largest distance (tissue frame) between a marker's expected position and "
+            "the unlabelled marker taken for it; none closer: invalid in that frame");
     s->integer("frequency")
         .defaultValue(100)
         .range(0, 10000)

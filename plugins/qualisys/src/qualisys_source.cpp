@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <softafford/config_error.hpp>
 
+#include "marker_association.hpp"
 #include "qtm_labels.hpp"
 
 namespace softafford::qualisys {
@@ -20,6 +21,18 @@ bool startsWith(std::string_view s, std::string_view prefix) {
 }
 
 std::vector<std::string> readLabels(const Value& params) {
+  const bool unlabelled = params.getString("component") == "3DNoLabels";
+  if (unlabelled) {
+    if (params.has("labels"))
+      throw params.errorAt("labels",
+                           "not used with component 3DNoLabels (markers are associated by "
+                           "position); remove it, or use component 3D",
+                           kSource);
+    return {};
+  }
+  if (!params.has("labels"))
+    throw params.error("labels: required with component 3D (one QTM label per pipeline marker)",
+                       kSource);
   const Value& v = params.at("labels");
   if (v.type() != Value::Type::List) throw v.error("a list of QTM label names", kSource);
   std::vector<std::string> labels;
@@ -42,6 +55,8 @@ QualisysSource::QualisysSource(const Value& params, const PluginContext& context
       port_(static_cast<int>(params.getInt("port"))),
       frequency_(static_cast<int>(params.getInt("frequency"))),
       labels_(readLabels(params)),
+      unlabelled_(params.getString("component") == "3DNoLabels"),
+      gate_(params.getReal("association_gate")),
       connect_timeout_(params.getReal("connect_timeout")),
       frame_timeout_(params.getReal("frame_timeout")),
       reconnect_min_(params.getReal("reconnect_min")),
@@ -69,12 +84,18 @@ void QualisysSource::configureMarkers(int dimension, const Vector& rest_position
   if (dimension != 2 && dimension != 3)
     throw params_.error("tracks markers in 2D or 3D pipelines only", kSource);
   const auto count = static_cast<std::size_t>(rest_positions.size() / dimension);
-  if (count != labels_.size())
+  if (unlabelled_) {
+    expected_.assign(count, Eigen::Vector3d::Zero());
+    for (std::size_t i = 0; i < count; ++i)
+      expected_[i].head(dimension) =
+          rest_positions.segment(dimension * static_cast<Index>(i), dimension);
+  } else if (count != labels_.size())
     throw params_.errorAt("labels",
                           std::to_string(labels_.size()) + " labels for the pipeline's " +
                               std::to_string(count) + " markers (one label per marker)",
                           kSource);
   dimension_ = dimension;
+  marker_count_ = static_cast<int>(count);
 }
 
 void QualisysSource::log(LogLevel level, const std::string& message) {
@@ -168,6 +189,17 @@ void QualisysSource::handshake(QtmConnection& c) {
   }
   if (version.empty()) throw QtmError("QTM accepts no protocol version from 1.28 down to 1.8");
 
+  const std::string rate =
+      frequency_ > 0 ? "Frequency:" + std::to_string(frequency_) : std::string("AllFrames");
+  if (unlabelled_) {  // no labels to map: the markers are associated by position
+    c.sendCommand("StreamFrames " + rate + " 3DNoLabels", timeout);  // success has no reply
+    std::lock_guard lock(mutex_);
+    ++stats_.connections;
+    stats_.version = version;
+    log(LogLevel::Info, "connected to " + host_ + ":" + std::to_string(port_) + ", protocol " +
+                            version + ", streaming unlabelled 3D at " + rate);
+    return;
+  }
   c.sendCommand("GetParameters 3D", timeout);
   Packet xml = awaitReply(c, "GetParameters 3D");
   if (xml.type() != PacketType::Xml)
@@ -189,8 +221,6 @@ void QualisysSource::handshake(QtmConnection& c) {
   }
   slot_ = std::move(slot);
 
-  const std::string rate =
-      frequency_ > 0 ? "Frequency:" + std::to_string(frequency_) : std::string("AllFrames");
   c.sendCommand("StreamFrames " + rate + " 3D", timeout);  // success has no reply
   {
     std::lock_guard lock(mutex_);
@@ -217,18 +247,33 @@ void QualisysSource::reject(const std::string& why) {
 void QualisysSource::accept(const Packet& p) {
   DataFrame data;
   if (auto error = parseDataPacket(p.bytes, data, limits_)) return reject(*error);
-  if (!data.has_3d) return reject("Data packet without a 3D component");
   const int d = dimension_;
-  const auto e = static_cast<int>(labels_.size());
+  const int e = marker_count_;
   Vector positions = Vector::Zero(d * e);
   std::vector<bool> valid(e, false);
-  for (int i = 0; i < e; ++i) {
+  auto toTissue = [&](float x, float y, float z) {
+    return Eigen::Vector3d(rotation_ * (Eigen::Vector3d(x, y, z) * 1e-3) + translation_);
+  };
+  if (unlabelled_) {
+    if (!data.has_3d_no_labels) return reject("Data packet without a 3DNoLabels component");
+    std::vector<Eigen::Vector3d> seen;
+    seen.reserve(data.unlabelled.size());
+    for (const UnlabelledMarker& m : data.unlabelled) seen.push_back(toTissue(m.x, m.y, m.z));
+    const std::vector<int> match = associateMarkers(expected_, seen, gate_, d);
+    for (int i = 0; i < e; ++i) {
+      if (match[i] < 0 || !seen[match[i]].allFinite()) continue;
+      expected_[i] = seen[match[i]];
+      positions.segment(d * i, d) = expected_[i].head(d);
+      valid[i] = true;
+    }
+  }
+  if (!unlabelled_ && !data.has_3d) return reject("Data packet without a 3D component");
+  for (int i = 0; i < e && !unlabelled_; ++i) {
     const auto s = static_cast<std::size_t>(slot_[i]);
     if (s >= data.markers.size()) continue;  // fewer markers than labels: not seen
     const Marker3D& m = data.markers[s];
     if (!std::isfinite(m.x) || !std::isfinite(m.y) || !std::isfinite(m.z)) continue;
-    const Eigen::Vector3d p_tissue =
-        rotation_ * (Eigen::Vector3d(m.x, m.y, m.z) * 1e-3) + translation_;
+    const Eigen::Vector3d p_tissue = toTissue(m.x, m.y, m.z);
     positions.segment(d * i, d) = p_tissue.head(d);
     valid[i] = true;
   }

@@ -7,6 +7,12 @@
 // x and y of p (the tissue plane is the tissue frame's xy plane). Occluded markers (NaN in
 // QTM) are reported invalid, never as numbers.
 //
+// Unlabelled markers (`component: 3DNoLabels`): QTM streams the markers it sees without
+// labels; each pipeline marker takes the nearest one within `association_gate` of where it was
+// last associated (its rest position, from configureMarkers, before the first), each
+// unlabelled marker at most once (marker_association.hpp); a marker with none within the gate
+// is invalid in that frame and keeps its expected position.
+//
 // Threads: start() connects, completes the handshake and waits for the first frame, all
 // bounded by connect_timeout (RuntimeFault if QTM cannot be reached, lacks a label or sends
 // no frame); then a reader thread receives frames and keeps the
@@ -72,7 +78,10 @@ class QualisysSource final : public SensorSource {
   std::string host_;
   int port_;
   int frequency_;
-  std::vector<std::string> labels_;
+  std::vector<std::string> labels_;  // component 3D
+  bool unlabelled_ = false;          // component 3DNoLabels
+  double gate_ = 0.0;                // association_gate, m
+  int marker_count_ = 0;
   Eigen::Matrix3d rotation_;
   Eigen::Vector3d translation_;
   double connect_timeout_, frame_timeout_, reconnect_min_, reconnect_max_;
@@ -80,6 +89,7 @@ class QualisysSource final : public SensorSource {
   int dimension_ = 0;
 
   std::vector<int> slot_;  // QTM label index of each pipeline marker (reader thread only)
+  std::vector<Eigen::Vector3d> expected_;  // 3DNoLabels: tissue frame (reader thread only)
   std::unique_ptr<QtmConnection> connection_;
   std::thread reader_;
   std::atomic<bool> stopping_{false};

@@ -14,7 +14,7 @@ target_link_libraries(qualisys_parser_test PRIVATE softafford_qualisys_parser so
                       GTest::gtest_main)
 gtest_discover_tests(qualisys_parser_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60)
 
-add_executable(qualisys_source_test qualisys_source_test.cpp)
+add_executable(qualisys_source_test qualisys_source_test.cpp qualisys_unlabelled_test.cpp)
 target_link_libraries(qualisys_source_test PRIVATE softafford_qualisys_impl softafford_fake_qtm
                       softafford_core GTest::gtest_main)
 gtest_discover_tests(qualisys_source_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60

@@ -87,16 +87,17 @@ namespace {
 std::vector<std::uint8_t> component(std::uint32_t type, const std::vector<std::uint8_t>& body) {
   return qtmPacket(type, body);  // same layout: u32 size (with header), u32 type, body
 }
+// A 3D-family body: labelled (no ids: 12 bytes a marker) or unlabelled (`ids`, one per
+// marker: 16 bytes a marker).
 std::vector<std::uint8_t> markers3D(const std::vector<std::array<float, 3>>& markers,
-                                    bool with_ids) {
+                                    const std::vector<std::uint32_t>& ids) {
   std::vector<std::uint8_t> body;
   putU32(body, static_cast<std::uint32_t>(markers.size()));
   putU16(body, 0);
   putU16(body, 0);
-  std::uint32_t id = 1;
-  for (const auto& m : markers) {
-    for (float c : m) putF32(body, c);
-    if (with_ids) putU32(body, id++);
+  for (std::size_t k = 0; k < markers.size(); ++k) {
+    for (float c : markers[k]) putF32(body, c);
+    if (!ids.empty()) putU32(body, ids[k]);
   }
   return body;
 }
@@ -113,7 +114,7 @@ std::vector<std::uint8_t> dataPacket(std::uint32_t frame, std::int64_t timestamp
 
 std::vector<std::uint8_t> qtmData3D(std::uint32_t frame, std::int64_t timestamp_us,
                                     const std::vector<std::array<float, 3>>& markers) {
-  return dataPacket(frame, timestamp_us, {component(1, markers3D(markers, false))});
+  return dataPacket(frame, timestamp_us, {component(1, markers3D(markers, {}))});
 }
 
 FakeQtm::FakeQtm(FakeQtmOptions options)
@@ -269,11 +270,26 @@ std::vector<std::uint8_t> FakeQtm::frame() {
       if (occluded_[i]) markers[i].fill(std::numeric_limits<float>::quiet_NaN());
   }
   const auto n = static_cast<std::uint32_t>(frames_sent_.load());
-  // An unlabelled component first (two markers with ids): clients must skip it by its size.
-  const std::vector<std::array<float, 3>> unlabelled{{1.f, 2.f, 3.f}, {4.f, 5.f, 6.f}};
+  // An unlabelled component first (markers with ids): clients of 3D must skip it by its size.
+  std::vector<std::array<float, 3>> unlabelled{{1.f, 2.f, 3.f}, {4.f, 5.f, 6.f}};
+  std::vector<std::uint32_t> ids{1, 2};
+  if (options_.unlabelled_positions) {
+    unlabelled.clear();
+    ids.clear();
+    for (std::size_t k = 0; k < markers.size(); ++k) {
+      const std::size_t i = (k + n) % markers.size();
+      if (std::isnan(markers[i][0])) continue;  // QTM lists only the markers it sees
+      unlabelled.push_back(markers[i]);
+      ids.push_back(static_cast<std::uint32_t>(i + 1));
+    }
+    for (const auto& stray : options_.stray_mm) {
+      unlabelled.push_back(stray);
+      ids.push_back(static_cast<std::uint32_t>(100 + ids.size()));
+    }
+  }
   return dataPacket(
       n, static_cast<std::int64_t>(n) * 10000,
-      {component(2, markers3D(unlabelled, true)), component(1, markers3D(markers, false))});
+      {component(2, markers3D(unlabelled, ids)), component(1, markers3D(markers, {}))});
 }
 
 void FakeQtm::serve(int fd) {

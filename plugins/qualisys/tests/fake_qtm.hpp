@@ -1,7 +1,7 @@
 // A fake Qualisys QTM RT server for tests: listens on 127.0.0.1 (an ephemeral port), speaks
 // the little-endian protocol of ../shared/reference/protocols.md section 1 (welcome, Version,
 // GetState, GetParameters 3D, StreamFrames, StreamFrames Stop) and streams Data packets with
-// a 3DNoLabels component (skipped by clients) followed by a 3D component of every label.
+// a 3DNoLabels component followed by a 3D component of every label.
 // Its encoder is written independently of the client's parser.
 //
 // Positions can be replaced while streaming (setPositions). Fault injection (thread-safe,
@@ -29,6 +29,11 @@ struct FakeQtmOptions {
   bool event_before_replies = true;  ///< an Event (CaptureStarted) precedes every reply
   bool split_headers = true;         ///< every packet goes out in two writes
   int max_version_minor = 28;        ///< `Version 1.x` with x above this gets an Error
+  /// The 3DNoLabels component: false, two fixed markers (clients of 3D must skip it); true,
+  /// the markers of positions_mm that are not occluded, in an order rotated by one every
+  /// frame (ids follow the labels), followed by `stray_mm` (reflections, other objects).
+  bool unlabelled_positions = false;
+  std::vector<std::array<float, 3>> stray_mm;
 };
 
 /// Little-endian encoders (public so that tests can build malformed packets).

@@ -91,6 +91,40 @@ TEST(QtmPacket, SkipsOtherComponentsAndReads3DRes) {
   EXPECT_EQ(f.out_of_sync_rate, 8);
 }
 
+// 3DNoLabels (16 bytes a marker: x, y, z, u32 id) and 3DNoLabelsRes (20: + residual) beside a
+// 3D component: both lists decoded, the ids kept.
+TEST(QtmPacket, DecodesUnlabelledMarkersWithTheirIds) {
+  for (const std::uint32_t type : {2u, 10u}) {
+    const bool res = type == 10;
+    Bytes nolabels;
+    putU32(nolabels, 16 + 2 * (res ? 20 : 16));
+    putU32(nolabels, type);
+    putU32(nolabels, 2);
+    putU16(nolabels, 0);
+    putU16(nolabels, 0);
+    for (const auto& [x, id] : {std::pair{11.f, 7u}, std::pair{-22.f, 9u}}) {
+      for (float v : {x, 2.f * x, 3.f * x}) putF32(nolabels, v);
+      putU32(nolabels, id);
+      if (res) putF32(nolabels, 0.25f);
+    }
+    const Bytes labelled = comp3D(16 + 12, 1, 1, 1);
+    Bytes rest = nolabels;
+    rest.insert(rest.end(), labelled.begin(), labelled.end());
+    DataFrame f;
+    const auto error = parseExact(data(0, 3, 2, rest), f);
+    ASSERT_FALSE(error) << *error;
+    ASSERT_TRUE(f.has_3d_no_labels);
+    ASSERT_EQ(f.unlabelled.size(), 2u);
+    EXPECT_EQ(f.unlabelled[0].x, 11.f);
+    EXPECT_EQ(f.unlabelled[0].z, 33.f);
+    EXPECT_EQ(f.unlabelled[0].id, 7u);
+    EXPECT_EQ(f.unlabelled[1].y, -44.f);
+    EXPECT_EQ(f.unlabelled[1].id, 9u);
+    ASSERT_TRUE(f.has_3d);
+    EXPECT_EQ(f.markers.size(), 1u);
+  }
+}
+
 TEST(QtmPacket, NaNMarkersAreKeptAsNaNNotZero) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   DataFrame f;
@@ -164,6 +198,13 @@ std::vector<Case> corpus() {
                "exceeds the limit"});
   c.push_back({"marker count 2^32-1", data(0, 1, 1, comp3D(16 + 12, 1, 0xFFFFFFFFu, 1)),
                "exceeds the limit"});
+  c.push_back({"3DNoLabels count x 16 > size", data(0, 1, 1, comp3D(16 + 24, 2, 2, 1, 24)),
+               "3DNoLabels component of 40 bytes cannot hold 2 markers of 16"});
+  c.push_back({"3DNoLabelsRes count x 20 > size", data(0, 1, 1, comp3D(16 + 32, 10, 2, 2, 16)),
+               "cannot hold 2 markers of 20"});
+  c.push_back({"3DNoLabels without its count",
+               data(0, 1, 1, Bytes{12, 0, 0, 0, 2, 0, 0, 0, 0, 0, 0, 0}),
+               "3DNoLabels component shorter"});
   return c;
 }
 
