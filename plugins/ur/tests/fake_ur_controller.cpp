@@ -177,7 +177,8 @@ void FakeUrController::stopArm(const std::string& reason, double time, double t)
 }
 
 void FakeUrController::stepArm(double t) {
-  if (program_running_ && following_ && !stop_ && watchdog_s_ && t - last_change_ > *watchdog_s_)
+  if (options_.model_watchdog && program_running_ && following_ && !stop_ && watchdog_s_ &&
+      t - last_change_ > *watchdog_s_)
     stopArm("watchdog", last_change_ + *watchdog_s_, t);
 }
 
@@ -334,7 +335,7 @@ void FakeUrController::handleRequest(int fd, const ur::Bytes& packet) {
       last_heartbeat_ = u.heartbeat;
       last_change_ = t;
     } else {
-      if (watchdog_s_ && t - last_change_ > *watchdog_s_)
+      if (options_.model_watchdog && watchdog_s_ && t - last_change_ > *watchdog_s_)
         return stopArm("watchdog", last_change_ + *watchdog_s_, t);
       if (u.heartbeat != last_heartbeat_) last_heartbeat_ = u.heartbeat, last_change_ = t;
     }

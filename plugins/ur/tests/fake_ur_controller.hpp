@@ -33,6 +33,9 @@ struct FakeUrOptions {
   int protective_stop_after_updates = -1;  ///< protective stop after this many follow updates
   std::uint32_t controller_major = 5;      ///< 5: e-Series (500 Hz cap), 3: CB3 (125 Hz)
   bool accept_v2 = true;                   ///< answer the v2 request with "accepted"
+  /// Model the program's watchdog (above). Off: a test of another stop (a protective stop)
+  /// cannot see the watchdog fire first when the machine stalls the run for longer than W.
+  bool model_watchdog = true;
 };
 
 /// One input data package as received.

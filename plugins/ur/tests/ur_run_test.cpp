@@ -23,6 +23,24 @@ FakeUrOptions atRest(int protective_after = -1) {
   return o;
 }
 
+/// The same for a test of another stop than the watchdog: the fake does not model the
+/// program's watchdog, so a run stalled by the machine for longer than `watchdog` (seen under
+/// extreme load: the watchdog fired before the 20th command) cannot end it first.
+FakeUrOptions atRestWithoutWatchdog(int protective_after = -1) {
+  FakeUrOptions o = atRest(protective_after);
+  o.model_watchdog = false;
+  return o;
+}
+
+/// Overrides for the same reason: the driver's own stale-state limit at its maximum (5 s).
+std::vector<std::string> tolerantOfStalls(std::vector<std::string> args) {
+  for (const char* set : {"actuators[0].stale_timeout=5", "actuators[1].stale_timeout=5"}) {
+    args.push_back("--set");
+    args.push_back(set);
+  }
+  return args;
+}
+
 /// Waits (at most 10 s) until the fake has read the stop the run sent it: the CLI may exit
 /// before the fake's thread has parsed the last bytes on its socket (seen on a loaded
 /// machine). Every command sent before the stop has been read by then too.
@@ -56,9 +74,9 @@ int followUpdates(const FakeUrController& fake) {
 }
 
 TEST(UrRun, AProtectiveStopEndsTheRunWithStatus3AndEveryArmStopped) {
-  FakeUrController arm0(atRest(20)), arm1(atRest());
+  FakeUrController arm0(atRestWithoutWatchdog(20)), arm1(atRestWithoutWatchdog());
   const std::string out = test::freshDir("ur-protective") + "/run";
-  const test::CliResult r = test::runCli(runArgs(arm0, arm1, out), 120);
+  const test::CliResult r = test::runCli(tolerantOfStalls(runArgs(arm0, arm1, out)), 120);
   ASSERT_EQ(r.status, 3) << r.out << r.err;
   const YAML::Node summary = test::readJson(out + "/summary.json");
   const std::string reason = summary["stop_reason"].as<std::string>();
@@ -119,12 +137,12 @@ namespace softafford {
 namespace {
 
 TEST(UrRun, ALostConnectionEndsTheRunWithStatus3AndNothingLost) {
-  FakeUrController arm0(atRest()), arm1(atRest());
+  FakeUrController arm0(atRestWithoutWatchdog()), arm1(atRestWithoutWatchdog());
   const std::string out = test::freshDir("ur-lost") + "/run";
   std::thread cut([&] {
     if (arm1.waitFor([&] { return followUpdates(arm1) >= 10; }, 60.0)) arm1.disconnect();
   });
-  const test::CliResult r = test::runCli(runArgs(arm0, arm1, out), 120);
+  const test::CliResult r = test::runCli(tolerantOfStalls(runArgs(arm0, arm1, out)), 120);
   cut.join();
   ASSERT_EQ(r.status, 3) << r.out << r.err;
   const YAML::Node summary = test::readJson(out + "/summary.json");
