@@ -236,7 +236,9 @@ TEST(QualisysSource, UnreachableServerIsARuntimeFaultAtStart) {
 TEST(QualisysSource, AServerThatNeverStreamsIsARuntimeFaultAtStart) {
   FakeQtm fake(threeLabels());
   fake.setStalled(true);  // handshake fine, no frame
-  auto s = make(fake.port(), "  connect_timeout: 0.3\n");
+  // connect_timeout also bounds each handshake reply: 0.3 s was too short at load 16 on two
+  // cores (the fault was 'waiting for a packet: timed out', in the handshake).
+  auto s = make(fake.port(), "  connect_timeout: 1.5\n");
   const std::string fault = startFault(*s);
   EXPECT_NE(fault.find("no 3D frame arrived within connect_timeout"), std::string::npos) << fault;
   EXPECT_FALSE(s->latest(0.0));
