@@ -6,6 +6,11 @@ foreach(file ${pipeline_files})
   file(RELATIVE_PATH name "${PROJECT_SOURCE_DIR}/configs" "${file}")
   string(REPLACE "/" "." name "${name}")
   add_test(NAME configs.validate.${name} COMMAND softafford validate "${file}")
+  # configs/hardware/ needs its devices (mocap, arms): tests/fakes/bench_pipeline_test.cpp runs
+  # those files against the loopback fakes, outcome asserted.
+  if(name MATCHES "^hardware\\.")
+    continue()
+  endif()
   add_test(NAME configs.smoke.${name}
            COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/smoke_run.sh" $<TARGET_FILE:softafford> "${file}")
   set_tests_properties(configs.smoke.${name} PROPERTIES TIMEOUT 300)
