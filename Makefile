@@ -22,12 +22,18 @@ build: configure
 # QTM and RTDE packet parsers, about 1.5 min to build and 5 x FUZZ_SECONDS to run);
 # FUZZ_SECONDS=0 skips it.
 FUZZ_SECONDS ?= 25
+# HW_ASAN=1: the hardware plugins' parser and driver tests (qualisys, ur) also run under
+# AddressSanitizer + UBSan in a small instrumented build of just them
+# (scripts/test-hardware-asan, build-asan-hw/); HW_ASAN=0 skips it.
+HW_ASAN ?= 1
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 600
+	@if [ "$(HW_ASAN)" != 0 ]; then ./scripts/test-hardware-asan; fi
 	@if [ "$(FUZZ_SECONDS)" != 0 ]; then ./scripts/fuzz $(FUZZ_SECONDS); fi
 
 # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (preset `asan`). Not
-# part of `make test`: a second full build does not fit CI's 30-minute budget on 2 cores.
+# part of `make test` (a second full build does not fit CI's budget on 2 cores); `make test`
+# runs the hardware plugins' tests so (HW_ASAN above).
 test-asan: deps
 	./scripts/test-sanitizers
 
@@ -42,4 +48,4 @@ format:
 	find sdk core plugins tests examples bench -name '*.[ch]pp' | xargs clang-format -i
 
 clean:
-	rm -rf build build-asan build-debug build-fuzz runs
+	rm -rf build build-asan build-asan-hw build-debug build-fuzz runs
