@@ -121,6 +121,33 @@ TEST(CheckModelCli, MultiPoint3dSurfaceAsConfigured) {
   expectStepGapNear(c, 7.21e-6, 0.0664);
 }
 
+// configs/hardware/: the bench's 0.13 m phantom model (E 5 kPa), the authors' 11 x 11 grid
+// numbering at 0.013 m; 3D surface (multi-point, contacts 66, 76) and 2D (pre-tension, 77,
+// 118). Measured: 3D J vs FD step 4.0e-8, static 1.2e-7, VJP 2.1e-8; step gap 3.06e-5 m,
+// derivative 0.0987. 2D: J vs FD step 9.3e-9, static 5.4e-9, VJP 7.1e-9; step gap 3.9e-5 m,
+// derivative 0.248. Bounds ~3-10x above; gaps a factor 2 either way.
+TEST(CheckModelCli, HardwareBenchModelsAsConfigured) {
+  const Checked c3 =
+      checkModel(std::string(PROJECT_CONFIG_DIR) + "/hardware/multi_point_bench.yaml");
+  expectPassedWithConvergedReference(c3, 1e-8);
+  if (c3.json.IsMap()) {
+    EXPECT_EQ(c3.json["nodes"].as<int>(), 121);
+    EXPECT_LT(number(c3.json["jacobian_fd_max_rel_error"]["step"]), 2e-7);
+    EXPECT_LT(number(c3.json["jacobian_fd_max_rel_error"]["static"]), 5e-7);
+    EXPECT_LT(number(c3.json["vjp_rel_error"]), 1e-7);
+    expectStepGapNear(c3, 3.06e-5, 0.0987);
+  }
+  const Checked c2 =
+      checkModel(std::string(PROJECT_CONFIG_DIR) + "/hardware/pretension_bench.yaml");
+  expectPassedWithConvergedReference(c2, 1e-8);
+  if (!c2.json.IsMap()) return;
+  EXPECT_EQ(c2.json["nodes"].as<int>(), 121);
+  EXPECT_LT(number(c2.json["jacobian_fd_max_rel_error"]["step"]), 5e-8);
+  EXPECT_LT(number(c2.json["jacobian_fd_max_rel_error"]["static"]), 5e-8);
+  EXPECT_LT(number(c2.json["vjp_rel_error"]), 5e-8);
+  expectStepGapNear(c2, 3.9e-5, 0.248);
+}
+
 // configs/liver/liver_retraction_jt.yaml: 1309 nodes, 1 contact, pd defaults for step (10
 // local/global iterations to 1e-6 m, not a fixed budget: it stops at 1.6e-6 m, unconverged),
 // jacobian preconditioner hessian. Measured (31 s on a loaded 2-core host): J vs FD step
@@ -211,9 +238,10 @@ std::string modelSection(const fs::path& path) {
 // `model:` section identical to one that has (the controller pipelines of one scene, e.g.
 // paper/pretension_mpc.yaml, share pretension_jt.yaml's model; the check is of the model).
 TEST(CheckModelCli, EveryShippedPipelineWithAModelIsChecked) {
-  const std::set<std::string> checked = {"paper/pretension_jt.yaml", "paper/multi_point_2d.yaml",
-                                         "paper/multi_point_3d.yaml",
-                                         "liver/liver_retraction_jt.yaml"};
+  const std::set<std::string> checked = {
+      "paper/pretension_jt.yaml",        "paper/multi_point_2d.yaml",
+      "paper/multi_point_3d.yaml",       "liver/liver_retraction_jt.yaml",
+      "hardware/multi_point_bench.yaml", "hardware/pretension_bench.yaml"};
   std::set<std::string> checked_models;
   for (const std::string& c : checked)
     checked_models.insert(modelSection(fs::path(PROJECT_CONFIG_DIR) / c));
