@@ -6,6 +6,7 @@ add_library(softafford_qualisys_parser STATIC src/qtm_packet.cpp src/qtm_labels.
 target_include_directories(softafford_qualisys_parser PUBLIC src)
 set_target_properties(softafford_qualisys_parser PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(softafford_qualisys_impl STATIC
+  src/marker_association.cpp
   src/qtm_connection.cpp
   src/qualisys_schema.cpp
   src/qualisys_source.cpp)
@@ -17,7 +18,9 @@ softafford_add_plugin(qualisys SOURCES src/plugin.cpp LIBRARIES softafford_quali
 
 # libFuzzer target for the parsers: built in the project's fuzz configuration
 # (-DSOFTAFFORD_FUZZ=ON with clang, top-level CMakeLists.txt), then
-# build-fuzz/bin/fuzz_qtm_packet -max_total_time=60.
+# build-fuzz/bin/fuzz_qtm_packet -max_total_time=60 (scripts/fuzz qtm_packet: seeds in
+# fuzz/corpus, written by fuzz/make_corpus.py; the normal build replays them, ctest
+# fuzz.replay.qtm_packet).
 if(SOFTAFFORD_FUZZ)
   add_executable(fuzz_qtm_packet fuzz/fuzz_qtm_packet.cpp)
   target_link_options(fuzz_qtm_packet PRIVATE -fsanitize=fuzzer)

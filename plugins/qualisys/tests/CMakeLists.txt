@@ -3,20 +3,32 @@
 include(GoogleTest)
 find_package(Threads REQUIRED)
 
-add_library(softafford_fake_qtm STATIC fake_qtm.cpp)
-target_include_directories(softafford_fake_qtm PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(softafford_fake_qtm PUBLIC Threads::Threads)
+if(NOT TARGET softafford_fake_qtm)  # tests/fakes may have added it (it is added first)
+  add_library(softafford_fake_qtm STATIC fake_qtm.cpp)
+  target_include_directories(softafford_fake_qtm PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(softafford_fake_qtm PUBLIC Threads::Threads)
+endif()
 
 add_executable(qualisys_parser_test qtm_packet_test.cpp qtm_labels_test.cpp)
 target_link_libraries(qualisys_parser_test PRIVATE softafford_qualisys_parser softafford_fake_qtm
                       GTest::gtest_main)
 gtest_discover_tests(qualisys_parser_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60)
 
-add_executable(qualisys_source_test qualisys_source_test.cpp)
+add_executable(qualisys_source_test qualisys_source_test.cpp qualisys_unlabelled_test.cpp)
 target_link_libraries(qualisys_source_test PRIVATE softafford_qualisys_impl softafford_fake_qtm
                       softafford_core GTest::gtest_main)
 gtest_discover_tests(qualisys_source_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 120)
+
+# The fuzz target over its seed corpus with the normal compiler (scripts/fuzz fuzzes it).
+if(NOT SOFTAFFORD_FUZZ)
+  add_executable(fuzz_qtm_packet_replay "${PROJECT_SOURCE_DIR}/plugins/qualisys/fuzz/fuzz_qtm_packet.cpp"
+                 "${PROJECT_SOURCE_DIR}/tests/fuzz/replay_main.cpp")
+  target_link_libraries(fuzz_qtm_packet_replay PRIVATE softafford_qualisys_parser)
+  add_test(NAME fuzz.replay.qtm_packet
+           COMMAND fuzz_qtm_packet_replay "${PROJECT_SOURCE_DIR}/plugins/qualisys/fuzz/corpus")
+  set_tests_properties(fuzz.replay.qtm_packet PROPERTIES TIMEOUT 120)
+endif()
 
 # End to end: the CLI with the qualisys plugin and the runtime tests' actuator/feature/
 # controller plugins, against the fake.

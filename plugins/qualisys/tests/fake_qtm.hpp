@@ -1,10 +1,11 @@
 // A fake Qualisys QTM RT server for tests: listens on 127.0.0.1 (an ephemeral port), speaks
 // the little-endian protocol of ../shared/reference/protocols.md section 1 (welcome, Version,
 // GetState, GetParameters 3D, StreamFrames, StreamFrames Stop) and streams Data packets with
-// a 3DNoLabels component (skipped by clients) followed by a 3D component of every label.
+// a 3DNoLabels component followed by a 3D component of every label.
 // Its encoder is written independently of the client's parser.
 //
-// Fault injection (thread-safe, takes effect at the next frame): occluded labels (NaN),
+// Positions can be replaced while streaming (setPositions). Fault injection (thread-safe,
+// takes effect at the next frame): occluded labels (NaN),
 // stall (no frames, connection kept), disconnect after N frames, raw packets sent in place
 // of frames (malformed, short, oversized), an Event before every reply, headers split in two
 // writes.
@@ -28,6 +29,11 @@ struct FakeQtmOptions {
   bool event_before_replies = true;  ///< an Event (CaptureStarted) precedes every reply
   bool split_headers = true;         ///< every packet goes out in two writes
   int max_version_minor = 28;        ///< `Version 1.x` with x above this gets an Error
+  /// The 3DNoLabels component: false, two fixed markers (clients of 3D must skip it); true,
+  /// the markers of positions_mm that are not occluded, in an order rotated by one every
+  /// frame (ids follow the labels), followed by `stray_mm` (reflections, other objects).
+  bool unlabelled_positions = false;
+  std::vector<std::array<float, 3>> stray_mm;
 };
 
 /// Little-endian encoders (public so that tests can build malformed packets).
@@ -51,6 +57,9 @@ class FakeQtm {
   int port() const { return port_; }
 
   void setOccluded(int label, bool occluded);
+  /// Replaces the positions streamed from the next frame on (one per label, mm, QTM's global
+  /// frame): a simulated tissue behind the fake (tests/fakes/bench_tissue.hpp) moves them.
+  void setPositions(std::vector<std::array<float, 3>> positions_mm);
   void setStalled(bool stalled);
   void stallAfter(std::uint64_t frames);       ///< stall once this many frames were sent in all
   void disconnectAfter(std::uint64_t frames);  ///< drop the connection after N more frames
@@ -80,6 +89,7 @@ class FakeQtm {
   std::atomic<std::uint64_t> frames_sent_{0};
   mutable std::mutex mutex_;  // guards the fault settings and the command log
   std::vector<bool> occluded_;
+  std::vector<std::array<float, 3>> positions_mm_;
   bool stalled_ = false;
   std::uint64_t stall_after_ = UINT64_MAX;
   std::uint64_t disconnect_at_ = UINT64_MAX;
