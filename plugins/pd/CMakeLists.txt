@@ -3,6 +3,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(softafford_pd_impl STATIC
   src/batched_eigen3.cpp
   src/batched_polar3.cpp
+  src/simd_path.cpp
   src/tet_stretch_batch.cpp
   src/cholmod_factor.cpp
   src/hessian_preconditioner.cpp

@@ -1,6 +1,5 @@
 #include "batched_eigen3.hpp"
 
-#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -14,16 +13,7 @@ namespace softafford::pd {
 
 namespace {
 
-#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
-#define SOFTAFFORD_PD_X86_DISPATCH 1
-#else
-#define SOFTAFFORD_PD_X86_DISPATCH 0
-#endif
-
-constexpr int L = kEigenBatch;
-
-// Every loop over the lanes is vectorised as a loop (before the compiler would unroll it).
-#define SOFTAFFORD_LANES _Pragma("omp simd")
+constexpr int L = kSimdBatch;
 
 // One Jacobi rotation in the (p, q) plane of every lane that is not done and has D(p, q) != 0
 // (the others get cs = 1, sn = 0, which leaves D and V bit for bit unchanged).
@@ -130,81 +120,16 @@ __attribute__((target("avx512f"))) void runAvx512(int lanes, Eigen3Batch& b) {
 }
 #endif
 
-std::atomic<SimdPath>& currentPath() {
-  static std::atomic<SimdPath> path{bestSimdPath()};
-  return path;
-}
-
 }  // namespace
 
-bool simdPathAvailable(SimdPath path) {
-  switch (path) {
-    case SimdPath::Off:
-    case SimdPath::Generic:
-      return true;
-#if SOFTAFFORD_PD_X86_DISPATCH
-    case SimdPath::Avx2:
-      return __builtin_cpu_supports("avx2");
-    case SimdPath::Avx512:
-      return __builtin_cpu_supports("avx512f");
-#else
-    default:
-      return false;
-#endif
-  }
-  return false;
-}
-
-SimdPath bestSimdPath() {
-  for (SimdPath p : {SimdPath::Avx512, SimdPath::Avx2})
-    if (simdPathAvailable(p)) return p;
-  return SimdPath::Generic;
-}
-
-void setElementSimdPath(SimdPath path) {
-  if (!simdPathAvailable(path))
-    throw std::invalid_argument(std::string("pd: SIMD path ") + simdPathName(path) +
-                                " is not available on this CPU");
-  currentPath().store(path);
-}
-
-SimdPath elementSimdPath() {
-  return currentPath().load();
-}
-
-const char* simdPathName(SimdPath path) {
-  switch (path) {
-    case SimdPath::Off:
-      return "off";
-    case SimdPath::Generic:
-      return "generic";
-    case SimdPath::Avx2:
-      return "avx2";
-    case SimdPath::Avx512:
-      return "avx512";
-  }
-  return "?";
-}
-
 void symmetricEigen3Batch(SimdPath path, int lanes, Eigen3Batch& batch) {
-  if (lanes < 0 || lanes > kEigenBatch)
-    throw std::invalid_argument("symmetricEigen3Batch: lanes out of range");
-  switch (path) {
 #if SOFTAFFORD_PD_X86_DISPATCH
-    case SimdPath::Avx512:
-      runAvx512(lanes, batch);
-      return;
-    case SimdPath::Avx2:
-      runAvx2(lanes, batch);
-      return;
+  static constexpr BatchKernel<Eigen3Batch> kernel{"symmetricEigen3Batch", runGeneric, runAvx2,
+                                                   runAvx512};
+#else
+  static constexpr BatchKernel<Eigen3Batch> kernel{"symmetricEigen3Batch", runGeneric};
 #endif
-    case SimdPath::Generic:
-      runGeneric(lanes, batch);
-      return;
-    default:
-      throw std::invalid_argument(std::string("symmetricEigen3Batch: path ") + simdPathName(path) +
-                                  " cannot run a batch");
-  }
+  runBatch(kernel, path, lanes, batch);
 }
 
 }  // namespace softafford::pd

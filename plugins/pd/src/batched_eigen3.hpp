@@ -1,7 +1,7 @@
 // Cyclic Jacobi eigen-decompositions of several symmetric 3x3 matrices at once, one matrix per
 // SIMD lane (structure of arrays): the warm-started eigensolver of the tets' volume term
 // (symmetricEigen3 in rotation_kernels.hpp) vectorised ACROSS elements. One element's Jacobi
-// sweeps are a chain of dependent divisions and square roots; kEigenBatch elements side by
+// sweeps are a chain of dependent divisions and square roots; kSimdBatch elements side by
 // side fill the vector units instead of waiting on that chain.
 //
 // The kernels take plain arrays only (no Eigen type crosses this interface), so the file can
@@ -10,39 +10,21 @@
 // computes what symmetricEigen3 computes, lane by lane (tested equal to 1e-12).
 #pragma once
 
+#include "simd_path.hpp"
+
 namespace softafford::pd {
 
-/// Matrices per batch (the AVX-512 width; AVX2 and SSE2 use 2 and 4 registers per quantity).
-constexpr int kEigenBatch = 8;
-
-enum class SimdPath {
-  Off,      ///< no batching: the element kernels call symmetricEigen3 element by element
-  Generic,  ///< batched, compiled for the baseline instruction set (x86-64: SSE2)
-  Avx2,     ///< batched, compiled for AVX2
-  Avx512    ///< batched, compiled for AVX-512F
-};
-
-/// True if this CPU (and build) can run `path`.
-bool simdPathAvailable(SimdPath path);
-/// The widest available path.
-SimdPath bestSimdPath();
-/// The path the element kernels use (initially bestSimdPath()). Process-wide; benchmarks and
-/// tests switch it to compare the paths. Throws std::invalid_argument if not available.
-void setElementSimdPath(SimdPath path);
-SimdPath elementSimdPath();
-const char* simdPathName(SimdPath path);
-
-/// kEigenBatch symmetric matrices in structure-of-arrays form: entry e of lane l at [e][l].
+/// kSimdBatch symmetric matrices in structure-of-arrays form: entry e of lane l at [e][l].
 /// In: S (row-major 3x3, symmetric) and the warm-start rotation V (row-major 3x3, proper
 /// rotation: the eigenvectors of a nearby matrix, as columns). Out: V (eigenvectors as
 /// columns, a proper rotation), lambda (unsorted eigenvalues, S = V diag(lambda) V^T) and
 /// converged (0 if 12 sweeps did not reach an off-diagonal norm of 1e-15 ||S||_F, as
 /// symmetricEigen3). Lanes >= `lanes` are ignored (their outputs are unspecified).
 struct Eigen3Batch {
-  double S[9][kEigenBatch];
-  double V[9][kEigenBatch];
-  double lambda[3][kEigenBatch];
-  unsigned char converged[kEigenBatch];
+  double S[9][kSimdBatch];
+  double V[9][kSimdBatch];
+  double lambda[3][kSimdBatch];
+  unsigned char converged[kSimdBatch];
 };
 
 /// Runs the batch on `path` (not Off).

@@ -12,14 +12,7 @@ namespace softafford::pd {
 
 namespace {
 
-#if (defined(__x86_64__) || defined(__i386__)) && (defined(__GNUC__) || defined(__clang__))
-#define SOFTAFFORD_PD_X86_DISPATCH 1
-#else
-#define SOFTAFFORD_PD_X86_DISPATCH 0
-#endif
-
-constexpr int L = kEigenBatch;
-#define SOFTAFFORD_LANES _Pragma("omp simd")
+constexpr int L = kSimdBatch;
 
 // R = the rotation of the unit quaternion q (Eigen's toRotationMatrix), row-major.
 inline __attribute__((always_inline)) void toRotation(const double (&q)[4][L], double (&R)[9][L],
@@ -152,24 +145,13 @@ __attribute__((target("avx512f"))) void runAvx512(int lanes, Polar3Batch& b) {
 }  // namespace
 
 void polarRotation3Batch(SimdPath path, int lanes, Polar3Batch& batch) {
-  if (lanes < 0 || lanes > kEigenBatch)
-    throw std::invalid_argument("polarRotation3Batch: lanes out of range");
-  switch (path) {
 #if SOFTAFFORD_PD_X86_DISPATCH
-    case SimdPath::Avx512:
-      runAvx512(lanes, batch);
-      return;
-    case SimdPath::Avx2:
-      runAvx2(lanes, batch);
-      return;
+  static constexpr BatchKernel<Polar3Batch> kernel{"polarRotation3Batch", runGeneric, runAvx2,
+                                                   runAvx512};
+#else
+  static constexpr BatchKernel<Polar3Batch> kernel{"polarRotation3Batch", runGeneric};
 #endif
-    case SimdPath::Generic:
-      runGeneric(lanes, batch);
-      return;
-    default:
-      throw std::invalid_argument(std::string("polarRotation3Batch: path ") + simdPathName(path) +
-                                  " cannot run a batch");
-  }
+  runBatch(kernel, path, lanes, batch);
 }
 
 }  // namespace softafford::pd

@@ -3,19 +3,19 @@
 // interface rules and run-time choice of instruction set as batched_eigen3.hpp.
 #pragma once
 
-#include "batched_eigen3.hpp"
+#include "simd_path.hpp"
 
 namespace softafford::pd {
 
-/// kEigenBatch matrices, entry e of lane l at [e][l]. In: F (row-major 3x3) and q, the warm
+/// kSimdBatch matrices, entry e of lane l at [e][l]. In: F (row-major 3x3) and q, the warm
 /// start (w, x, y, z; any norm). Out: q (the rotation, normalised), R (row-major 3x3) and
 /// converged (0 where polarRotation3 would fall back to an SVD: the caller then calls it).
 /// Lanes >= `lanes` are ignored.
 struct Polar3Batch {
-  double F[9][kEigenBatch];
-  double q[4][kEigenBatch];
-  double R[9][kEigenBatch];
-  unsigned char converged[kEigenBatch];
+  double F[9][kSimdBatch];
+  double q[4][kSimdBatch];
+  double R[9][kSimdBatch];
+  unsigned char converged[kSimdBatch];
 };
 
 /// The Newton iterations of polarRotation3 on tr(R^T F), lane by lane, on `path` (not Off).

@@ -341,13 +341,13 @@ double forEachElement(ConstraintGroup& g, const Eigen::MatrixXd& X, const int* e
     const SimdPath path = elementSimdPath();
     const bool fused = g.kind == ProjectionKind::Rotation && !g.volume_weight.empty();
     if (path != SimdPath::Off && (fused || g.kind == ProjectionKind::Volume)) {
-      const int batches = (count + kEigenBatch - 1) / kEigenBatch;
+      const int batches = (count + kSimdBatch - 1) / kSimdBatch;
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : total) if (parallel)
       for (int bi = 0; bi < batches; ++bi) {
         TetStretchBatch batch;
-        const int begin = bi * kEigenBatch;
-        batch.lanes = std::min(kEigenBatch, count - begin);
-        int index[kEigenBatch];
+        const int begin = bi * kSimdBatch;
+        batch.lanes = std::min(kSimdBatch, count - begin);
+        int index[kSimdBatch];
         for (int l = 0; l < batch.lanes; ++l) {
           const int i = index[l] = elements ? elements[begin + l] : begin + l;
           batch.F[l] = gradient(i);

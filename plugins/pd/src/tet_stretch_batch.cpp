@@ -8,7 +8,7 @@ void computeTetStretches(SimdPath path, TetStretchBatch& b) {
   // Polar rotations, side by side; the rare lane that needs polarRotation3's SVD fallback
   // gets polarRotation3 itself (from the same warm start).
   Polar3Batch polar;
-  int polar_slot[kEigenBatch];
+  int polar_slot[kSimdBatch];
   int rotations = 0;
   for (int l = 0; l < b.lanes; ++l) {
     polar_slot[l] = -1;
@@ -35,7 +35,7 @@ void computeTetStretches(SimdPath path, TetStretchBatch& b) {
       for (int c = 0; c < 3; ++c) b.R[l](r, c) = polar.R[r * 3 + c][k];
   }
   Eigen3Batch eigen;
-  int slot[kEigenBatch];  // lane of the eigen batch per element lane, -1 if none
+  int slot[kSimdBatch];  // lane of the eigen batch per element lane, -1 if none
   int used = 0;
   for (int l = 0; l < b.lanes; ++l) {
     slot[l] = -1;

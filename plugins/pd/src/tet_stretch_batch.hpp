@@ -1,4 +1,4 @@
-// The polar rotations and signed SVDs of up to kEigenBatch tetrahedra's deformation gradients,
+// The polar rotations and signed SVDs of up to kSimdBatch tetrahedra's deformation gradients,
 // computed side by side (batched_polar3.hpp, batched_eigen3.hpp): the same results and
 // warm-start updates as polarRotation3 and signedSvd3 element by element.
 #pragma once
@@ -10,13 +10,13 @@ namespace softafford::pd {
 
 struct TetStretchBatch {
   int lanes = 0;
-  Mat3 F[kEigenBatch];                          ///< in: deformation gradients
-  bool needs_rotation[kEigenBatch];             ///< in: lanes whose polar rotation is wanted
-  bool needs_svd[kEigenBatch];                  ///< in: lanes whose signed SVD is wanted (and R)
-  Eigen::Quaterniond* warm[kEigenBatch];        ///< in/out: polar warm starts
-  Eigen::Quaterniond* warm_eigen[kEigenBatch];  ///< in/out: stretch eigenvector warm starts
-  Mat3 R[kEigenBatch];                          ///< out: polar rotations (lanes that need it)
-  Svd3 svd[kEigenBatch];                        ///< out: signed SVDs (lanes with needs_svd)
+  Mat3 F[kSimdBatch];                          ///< in: deformation gradients
+  bool needs_rotation[kSimdBatch];             ///< in: lanes whose polar rotation is wanted
+  bool needs_svd[kSimdBatch];                  ///< in: lanes whose signed SVD is wanted (and R)
+  Eigen::Quaterniond* warm[kSimdBatch];        ///< in/out: polar warm starts
+  Eigen::Quaterniond* warm_eigen[kSimdBatch];  ///< in/out: stretch eigenvector warm starts
+  Mat3 R[kSimdBatch];                          ///< out: polar rotations (lanes that need it)
+  Svd3 svd[kSimdBatch];                        ///< out: signed SVDs (lanes with needs_svd)
 };
 
 /// Fills R and svd of the lanes that need them, on `path` (not SimdPath::Off).

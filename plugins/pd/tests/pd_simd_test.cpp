@@ -44,7 +44,7 @@ TEST(PdSimd, TheGenericPathIsAlwaysThereAndOffCannotRunABatch) {
   EXPECT_NE(bestSimdPath(), SimdPath::Off);
   Eigen3Batch batch{};
   EXPECT_THROW(symmetricEigen3Batch(SimdPath::Off, 1, batch), std::invalid_argument);
-  EXPECT_THROW(symmetricEigen3Batch(SimdPath::Generic, kEigenBatch + 1, batch),
+  EXPECT_THROW(symmetricEigen3Batch(SimdPath::Generic, kSimdBatch + 1, batch),
                std::invalid_argument);
 }
 
@@ -77,11 +77,11 @@ TEST(PdSimd, BatchedJacobiEqualsTheScalarSolverLaneByLane) {
     warms.push_back(
         Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())));
   const int count = static_cast<int>(matrices.size());
-  ASSERT_EQ(count % kEigenBatch, 3);  // the last batch is partial
+  ASSERT_EQ(count % kSimdBatch, 3);  // the last batch is partial
   for (SimdPath path : batchedPaths()) {
     double worst = 0.0;
-    for (int begin = 0; begin < count; begin += kEigenBatch) {
-      const int lanes = std::min(kEigenBatch, count - begin);
+    for (int begin = 0; begin < count; begin += kSimdBatch) {
+      const int lanes = std::min(kSimdBatch, count - begin);
       Eigen3Batch batch;
       for (int l = 0; l < lanes; ++l) {
         const Mat3 V0 = warms[begin + l].normalized().toRotationMatrix();
@@ -139,12 +139,12 @@ TEST(PdSimd, BatchedPolarRotationEqualsTheScalarOneLaneByLane) {
   matrices.push_back(Mat3::Identity());  // warm start: a half turn, tr(R^T F) = -1
   warms.push_back(Eigen::Quaterniond(0.0, 1.0, 0.0, 0.0));
   const int count = static_cast<int>(matrices.size());
-  ASSERT_EQ(count % kEigenBatch, 1);  // the last batch is partial
+  ASSERT_EQ(count % kSimdBatch, 1);  // the last batch is partial
   for (SimdPath path : batchedPaths()) {
     double worst = 0.0;
     int unconverged = 0;
-    for (int begin = 0; begin < count; begin += kEigenBatch) {
-      const int lanes = std::min(kEigenBatch, count - begin);
+    for (int begin = 0; begin < count; begin += kSimdBatch) {
+      const int lanes = std::min(kSimdBatch, count - begin);
       Polar3Batch batch;
       for (int l = 0; l < lanes; ++l) {
         for (int e = 0; e < 9; ++e) batch.F[e][l] = matrices[begin + l](e / 3, e % 3);
