@@ -67,7 +67,12 @@ double studentTTwoSidedP(double t, double degrees_of_freedom) {
   const double x = degrees_of_freedom / (degrees_of_freedom + t2);
   const double one_minus_x = t2 / (degrees_of_freedom + t2);
   if (x < 0.5) return regularizedIncompleteBeta(0.5 * degrees_of_freedom, 0.5, x);
-  return 1.0 - regularizedIncompleteBeta(0.5, 0.5 * degrees_of_freedom, one_minus_x);
+  // The complement keeps the precision of a small t^2 / (df + t^2), but for a far tail with
+  // many degrees of freedom (t = 14.7, df = 235: p = 4e-35) it is 1 minus a number that
+  // rounds to 1: below 1e-3 (a relative error of 1e-13 there) p is computed directly.
+  const double p = 1.0 - regularizedIncompleteBeta(0.5, 0.5 * degrees_of_freedom, one_minus_x);
+  if (p > 1e-3) return p;
+  return regularizedIncompleteBeta(0.5 * degrees_of_freedom, 0.5, x);
 }
 
 }  // namespace softafford::core

@@ -76,6 +76,11 @@ TEST(StudentT, LargeDegreesOfFreedomTendToTheNormal) {
   EXPECT_NEAR(studentTTwoSidedP(1.959964, 1e6), std::erfc(1.959964 / std::sqrt(2.0)), 1e-6);
   EXPECT_NEAR(studentTTwoSidedP(3.0, 1e9), std::erfc(3.0 / std::sqrt(2.0)), 5e-9);
   EXPECT_NEAR(studentTTwoSidedP(3.0, INFINITY), std::erfc(3.0 / std::sqrt(2.0)), 1e-15);
+  // Far tails with t^2 < df (the sweep's Spearman test: n = 237, rho = -0.692): the
+  // complement 1 - I_{1-x}(1/2, df/2) cancelled to exactly 0 here. scipy 1.10 2 sf(t, df):
+  // 3.9658434962599496e-35 and 8.594825129118664e-07 (measured ratio errors 4.1e-14, 1.1e-13).
+  EXPECT_NEAR(studentTTwoSidedP(14.7, 235.0) / 3.9658434962599496e-35, 1.0, 1e-12);
+  EXPECT_NEAR(studentTTwoSidedP(5.0, 400.0) / 8.594825129118664e-07, 1.0, 1e-12);
   // df = 100 (scipy: 2 sf(3, 100) = 0.0034079153433294513).
   EXPECT_NEAR(studentTTwoSidedP(3.0, 100.0), 0.0034079153433294513, 1e-14);
   // ... and df = 5 is far from the normal (the heavy tails): p(3, 5) = 0.0301 against 0.0027.
