@@ -3,16 +3,18 @@
 # metric. See docs/plugins/minkowski.md. CGAL is confined to src/convex_sets_cgal.cpp (about
 # 28 s to compile); nothing else includes it.
 find_package(CGAL REQUIRED)
-add_library(softafford_minkowski_cgal STATIC src/convex_sets_cgal.cpp)
-target_link_libraries(softafford_minkowski_cgal PUBLIC SoftAfford::sdk PRIVATE CGAL::CGAL)
+# Convex sets (convex_sets.hpp): the CGAL translation unit and the CGAL-free polygon merge.
+add_library(softafford_minkowski_geometry STATIC src/convex_sets_cgal.cpp
+            src/convex_polygon_merge.cpp)
+target_link_libraries(softafford_minkowski_geometry PUBLIC SoftAfford::sdk PRIVATE CGAL::CGAL)
 add_library(softafford_minkowski_impl STATIC
   src/action_set_support.cpp
   src/manipulability.cpp
   src/minkowski_evaluation.cpp
   src/minkowski_metric.cpp)
-target_link_libraries(softafford_minkowski_impl PUBLIC SoftAfford::sdk softafford_minkowski_cgal)
+target_link_libraries(softafford_minkowski_impl PUBLIC SoftAfford::sdk softafford_minkowski_geometry)
 target_include_directories(softafford_minkowski_impl PUBLIC src)
-set_target_properties(softafford_minkowski_impl softafford_minkowski_cgal PROPERTIES
+set_target_properties(softafford_minkowski_impl softafford_minkowski_geometry PROPERTIES
                       POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON)
 softafford_add_plugin(minkowski SOURCES src/plugin.cpp LIBRARIES softafford_minkowski_impl)

@@ -21,14 +21,24 @@ struct ConvexSet {
 };
 
 /// The convex hull of `points` (each of size `dimension`; at least one point). Points are
-/// collinear / coplanar when the smallest singular value of the centred point matrix is
-/// below 1e-9 of the largest. Throws std::invalid_argument for no points or a wrong size.
+/// collinear / coplanar when their spread (standard deviation) across the line / plane is
+/// below 1e-6 of the largest spread. Throws std::invalid_argument for no points or a wrong size.
 ConvexSet convexHull(const std::vector<Vector>& points, int dimension);
 
+/// How two full-dimensional convex polygons are added.
+enum class PolygonSum {
+  Merge,  ///< the linear-time merge of the edge sequences by angle (convex_polygon_merge.cpp)
+  Cgal,   ///< CGAL::minkowski_sum_2 with an exact kernel (reduced convolution), re-hulled
+};
+
 /// The Minkowski sum a ⊕ b = {x + y} (same dimension). R^2 with two full-dimensional
-/// polygons: CGAL::minkowski_sum_2 (exact kernel); otherwise the hull of all vertex sums
-/// (R^3: CGAL::convex_hull_3).
-ConvexSet minkowskiSum(const ConvexSet& a, const ConvexSet& b);
+/// polygons: by `method`; otherwise the hull of all vertex sums (R^3: CGAL::convex_hull_3).
+ConvexSet minkowskiSum(const ConvexSet& a, const ConvexSet& b,
+                       PolygonSum method = PolygonSum::Merge);
+
+/// Two full-dimensional convex polygons (counter-clockwise, no repeated vertex) added by
+/// merging their edges by angle: at most |a| + |b| vertices, O(|a| + |b|) (paper Theorem 1).
+ConvexSet mergePolygons(const ConvexSet& a, const ConvexSet& b);
 
 /// max over the set of direction . x (the support function of the hull).
 double supportValue(const ConvexSet& set, const Vector& direction);

@@ -21,20 +21,23 @@ namespace {
 using InexactKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
 
-/// Rank of the centred points (0..d) and the principal axes (columns of `axes`).
+/// Rank of the centred points (0..d) and the principal axes (columns of `axes`, by
+/// decreasing spread), from the eigen-decomposition of their d x d scatter matrix: flat when
+/// a spread (standard deviation) is below 1e-6 of the largest (the scatter's round-off is
+/// about 1e-16 of its largest eigenvalue, so flatter sets cannot be told apart anyway).
 int affineRank(const std::vector<Vector>& points, int d, Vector& centroid, Matrix& axes) {
   centroid = Vector::Zero(d);
   for (const Vector& p : points) centroid += p;
   centroid /= static_cast<double>(points.size());
-  Matrix centred(d, static_cast<Index>(points.size()));
-  for (std::size_t k = 0; k < points.size(); ++k) centred.col(k) = points[k] - centroid;
-  const Eigen::JacobiSVD<Matrix> svd(centred, Eigen::ComputeThinU);
-  const Vector& sigma = svd.singularValues();
-  axes = svd.matrixU();
-  if (sigma.size() == 0 || sigma(0) <= 0.0) return 0;
+  Matrix scatter = Matrix::Zero(d, d);
+  for (const Vector& p : points) scatter.noalias() += (p - centroid) * (p - centroid).transpose();
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(scatter);
+  axes = eigen.eigenvectors().rowwise().reverse();
+  const Vector spread = eigen.eigenvalues().reverse().cwiseMax(0.0).cwiseSqrt();
+  if (spread(0) <= 0.0) return 0;
   int rank = 0;
-  for (Index k = 0; k < sigma.size(); ++k)
-    if (sigma(k) > 1e-9 * sigma(0)) ++rank;
+  for (Index k = 0; k < d; ++k)
+    if (spread(k) > 1e-6 * spread(0)) ++rank;
   return rank;
 }
 
@@ -137,10 +140,12 @@ ConvexSet convexHull(const std::vector<Vector>& points, int dimension) {
   return hullSolid(points, centroid);
 }
 
-ConvexSet minkowskiSum(const ConvexSet& a, const ConvexSet& b) {
+ConvexSet minkowskiSum(const ConvexSet& a, const ConvexSet& b, PolygonSum method) {
   if (a.dimension != b.dimension) throw std::invalid_argument("Minkowski sum of mixed dimensions");
-  if (a.dimension == 2 && a.vertices.size() >= 3 && b.vertices.size() >= 3 && a.measure > 0.0 &&
-      b.measure > 0.0) {
+  const bool polygons = a.dimension == 2 && a.vertices.size() >= 3 && b.vertices.size() >= 3 &&
+                        a.measure > 0.0 && b.measure > 0.0;
+  if (polygons && method == PolygonSum::Merge) return mergePolygons(a, b);
+  if (polygons) {
     CGAL::Polygon_2<ExactKernel> pa, pb;
     for (const Vector& v : a.vertices) pa.push_back(exactPoint(v));
     for (const Vector& v : b.vertices) pb.push_back(exactPoint(v));

@@ -62,9 +62,9 @@ ConvexSet mappedHull(const ConvexSet& hull, const Matrix& M) {
   return convexHull(image, static_cast<int>(M.rows()));
 }
 
-ConvexSet sumOf(const std::vector<ConvexSet>& sets) {
+ConvexSet sumOf(const std::vector<ConvexSet>& sets, PolygonSum method) {
   ConvexSet total = sets.front();
-  for (std::size_t j = 1; j < sets.size(); ++j) total = minkowskiSum(total, sets[j]);
+  for (std::size_t j = 1; j < sets.size(); ++j) total = minkowskiSum(total, sets[j], method);
   return total;
 }
 
@@ -109,7 +109,7 @@ MinkowskiEvaluation evaluate(const AffordanceQuery& q, const MinkowskiOptions& o
       std::vector<ConvexSet> mapped;
       for (int j = 0; j < l; ++j)
         mapped.push_back(mappedHull(hulls[j], markerBlock(q.marker_jacobians[j], i, d)));
-      const ConvexSet aggregated = sumOf(mapped);
+      const ConvexSet aggregated = sumOf(mapped, options.polygon_sum);
       result.marker_areas.push_back(aggregated.measure);
       area += aggregated.measure;
       if (per_marker_polygon) per_marker += supportValue(aggregated, w.segment(d * i, d));
@@ -122,7 +122,7 @@ MinkowskiEvaluation evaluate(const AffordanceQuery& q, const MinkowskiOptions& o
     std::vector<ConvexSet> mapped;
     for (int j = 0; j < l; ++j)
       mapped.push_back(mappedHull(hulls[j], q.dkappa_ds * q.marker_jacobians[j]));
-    result.polygon = supportValue(sumOf(mapped), g);
+    result.polygon = supportValue(sumOf(mapped, options.polygon_sum), g);
   }
   if (with_polygon && d == 2) {
     result.polygon_gap_bound = 0.0;

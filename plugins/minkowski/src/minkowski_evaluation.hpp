@@ -7,6 +7,7 @@
 #include <limits>
 #include <vector>
 
+#include "convex_sets.hpp"
 #include "softafford/affordance_metric.hpp"
 #include "softafford/types.hpp"
 
@@ -21,7 +22,8 @@ enum class AffordanceSource {
 struct MinkowskiOptions {
   int vertices = 32;  ///< K: vertices of each action set's polygon / polytope approximation
   AffordanceSource affordance = AffordanceSource::Support;
-  bool area_metric = true;  ///< compute the area metric (eq. 29)
+  bool area_metric = true;                     ///< compute the area metric (eq. 29)
+  PolygonSum polygon_sum = PolygonSum::Merge;  ///< how 2D polygons are added
 };
 
 inline constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();

@@ -18,6 +18,9 @@ std::string number(double x) {
   return text;
 }
 
+constexpr auto kPolygonSums =
+    choiceTable<PolygonSum>({{"merge", PolygonSum::Merge}, {"cgal", PolygonSum::Cgal}});
+
 }  // namespace
 
 std::shared_ptr<const ParameterSchema> minkowskiSchema() {
@@ -40,6 +43,12 @@ std::shared_ptr<const ParameterSchema> minkowskiSchema() {
       .doc(
           "also compute the area metric (eq. 29): the sum over markers of the area (2D, m^2) / "
           "volume (3D, m^3) of the Minkowski sum of J_ij G_j; false leaves it NaN and skips CGAL");
+  schema->choice("minkowski_sum", kPolygonSums, PolygonSum::Merge)
+      .doc(
+          "how two convex polygons (d = 2) are added: merge = their edges merged by angle, "
+          "O(K) per sum; cgal = CGAL::minkowski_sum_2 with an exact kernel (the same "
+          "polygon, about 100 times slower). 3D polytopes: always CGAL::convex_hull_3 of the "
+          "vertex sums");
   return schema;
 }
 
@@ -47,6 +56,7 @@ MinkowskiMetric::MinkowskiMetric(const Value& params, const PluginContext&) {
   options_.vertices = static_cast<int>(params.getInt("vertices"));
   options_.affordance = kAffordanceSources.read(params, "affordance", "minkowski");
   options_.area_metric = params.getBool("area_metric");
+  options_.polygon_sum = kPolygonSums.read(params, "minkowski_sum", "minkowski");
 }
 
 AffordanceScore MinkowskiMetric::score(const AffordanceQuery& query) const {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -126,20 +127,25 @@ TEST(MinkowskiEvaluation, SumOfScaledDisksIsTheScaledPolygon) {
   EXPECT_NEAR(result.area_metric, 2.0 * regularPolygonArea(32, 5.0 * r), 1e-12 * r * r);
 }
 
-TEST(ConvexSets, CgalMinkowskiSumMatchesTheHullOfVertexSums) {
+TEST(ConvexSets, MergeAndCgalMinkowskiSumsMatchTheHullOfVertexSums) {
   std::mt19937 rng(5);
   for (int trial = 0; trial < 10; ++trial) {
     std::vector<Vector> a, b;
     for (int k = 0; k < 12; ++k) a.push_back(randomMatrix(rng, 2, 1));
     for (int k = 0; k < 9; ++k) b.push_back(randomMatrix(rng, 2, 1));
-    const ConvexSet sum = minkowskiSum(convexHull(a, 2), convexHull(b, 2));  // minkowski_sum_2
+    const ConvexSet cgal = minkowskiSum(convexHull(a, 2), convexHull(b, 2), PolygonSum::Cgal);
+    const ConvexSet merged = minkowskiSum(convexHull(a, 2), convexHull(b, 2), PolygonSum::Merge);
     std::vector<Vector> sums;
     for (const Vector& x : a)
       for (const Vector& y : b) sums.push_back(x + y);
     const ConvexSet reference = convexHull(sums, 2);  // convex_hull_2
-    EXPECT_NEAR(sum.measure, reference.measure, 1e-12 * reference.measure);
-    for (const Vector& dir : sampleDirections(2, 16))
-      EXPECT_NEAR(supportValue(sum, dir), supportValue(reference, dir), 1e-12);
+    EXPECT_NEAR(cgal.measure, reference.measure, 1e-12 * reference.measure);
+    EXPECT_NEAR(merged.measure, reference.measure, 1e-12 * reference.measure);
+    EXPECT_EQ(merged.vertices.size(), reference.vertices.size());
+    for (const Vector& dir : sampleDirections(2, 16)) {
+      EXPECT_NEAR(supportValue(cgal, dir), supportValue(reference, dir), 1e-12);
+      EXPECT_NEAR(supportValue(merged, dir), supportValue(reference, dir), 1e-12);
+    }
   }
 }
 
@@ -179,12 +185,28 @@ TEST(MinkowskiEvaluation, PolygonAgreesWithSupportWithinTheBound2D) {
       }
     }
   }
-  // Measured: the gap reaches 0.38 of the bound; relative gap 1.4e-2 at K = 16, 9.9e-4 at
-  // K = 64 (second order in 1/K: 16x smaller for 4x the vertices).
-  EXPECT_LT(worst_ratio, 0.6);
+  std::printf("2D: worst gap / bound %.3f; worst relative gap %.3e (K = 16), %.3e (K = 64)\n",
+              worst_ratio, worst_relative[0], worst_relative[1]);
+  // Measured: the gap reaches 0.046 of the bound (the bound is loose: a regular K-gon's gap
+  // is half of it, and most directions see much less); relative gap 1.6e-2 at K = 16,
+  // 8.3e-4 at K = 64 (second order in 1/K: 19x smaller for 4x the vertices).
+  EXPECT_LT(worst_ratio, 0.1);
   EXPECT_LT(worst_relative[0], 2.5e-2);
-  EXPECT_LT(worst_relative[1], 2e-3);
+  EXPECT_LT(worst_relative[1], 1.2e-3);
   RecordProperty("worst_gap_over_bound", std::to_string(worst_ratio));
+}
+
+TEST(MinkowskiEvaluation, CgalAndMergeSumsGiveTheSameNumbers) {
+  std::mt19937 rng(14);
+  const auto q = query(
+      2, {randomMatrix(rng, 4, 2), randomMatrix(rng, 4, 2), randomMatrix(rng, 4, 2)},
+      {disk(0.002), halfBall(0.002, Vector2(0.0, 1.0), 0.001), disk(0.001)},
+      randomMatrix(rng, 2, 4), randomMatrix(rng, 2, 1), randomMatrix(rng, 2, 1), Vector::Ones(2));
+  MinkowskiOptions merge{32}, cgal{32};
+  cgal.polygon_sum = PolygonSum::Cgal;
+  const auto a = evaluate(q, merge, true), b = evaluate(q, cgal, true);
+  EXPECT_NEAR(a.polygon, b.polygon, 1e-12 * a.polygon);
+  EXPECT_NEAR(a.area_metric, b.area_metric, 1e-12 * a.area_metric);
 }
 
 TEST(MinkowskiEvaluation, OneFeatureComponentUsesIntervals) {
@@ -209,7 +231,9 @@ TEST(MinkowskiEvaluation, ManyFeaturesProjectPerMarker) {
                                  {disk(0.002), disk(0.002)}, randomMatrix(rng, 4, 4),
                                  randomMatrix(rng, 4, 1), randomMatrix(rng, 4, 1), Vector::Ones(4));
   const auto result = evaluate(two_markers, {64}, true);
-  EXPECT_GT(result.polygon, result.support);  // measured: 1.37 times here
+  std::printf("o = 4, two markers: per-marker polygon / support = %.3f\n",
+              result.polygon / result.support);
+  EXPECT_GT(result.polygon, 1.03 * result.support);  // measured: 1.059 times here
 }
 
 TEST(MinkowskiEvaluation, ThreeDimensionalBallAndHalfBall) {
@@ -251,6 +275,7 @@ TEST(MinkowskiEvaluation, ThreeDimensionalBallAndHalfBall) {
       }
     }
   }
+  std::printf("3D: worst relative gap %.3e (K = 32), %.3e (K = 128)\n", worst[0], worst[1]);
   EXPECT_LT(worst[0], 5e-2);
   EXPECT_LT(worst[1], 1.6e-2);
 }
