@@ -4,7 +4,8 @@
 //   build/bin/minkowski_bench --benchmark_min_time=0.2
 // Modes: support = Delta L_m by support functions only (area_metric: false; K unused);
 // area = support + the area metric (eq. 29, CGAL Minkowski sums per marker);
-// polygon = Delta L_m from the feature-space Minkowski sum + the area metric.
+// polygon = Delta L_m from the feature-space Minkowski sum + the area metric; mode 3: area
+// with CGAL::minkowski_sum_2 instead of the edge merge (`minkowski_sum: cgal`).
 // A ranking of 351 pairs costs 351 x the pair time plus the Jacobians (the core's part).
 #include <benchmark/benchmark.h>
 
@@ -42,7 +43,7 @@ AffordanceQuery makeQuery(int d, int l) {
   return q;
 }
 
-enum Mode { kSupport = 0, kArea = 1, kPolygon = 2 };
+enum Mode { kSupport = 0, kArea = 1, kPolygon = 2, kAreaCgal = 3 };
 
 void BM_Score(benchmark::State& state) {
   const int d = static_cast<int>(state.range(0)), l = static_cast<int>(state.range(1));
@@ -53,8 +54,10 @@ void BM_Score(benchmark::State& state) {
   options.vertices = K;
   options.area_metric = mode != kSupport;
   options.affordance = mode == kPolygon ? AffordanceSource::Polygon : AffordanceSource::Support;
+  options.polygon_sum = mode == kAreaCgal ? PolygonSum::Cgal : PolygonSum::Merge;
   for (auto _ : state) benchmark::DoNotOptimize(evaluate(q, options).support);
-  state.SetLabel(mode == kSupport ? "support" : mode == kArea ? "support+area" : "polygon+area");
+  const char* labels[] = {"support", "support+area", "polygon+area", "support+area, cgal sums"};
+  state.SetLabel(labels[mode]);
 }
 
 void arguments(benchmark::internal::Benchmark* b) {
@@ -64,6 +67,7 @@ void arguments(benchmark::internal::Benchmark* b) {
       b->Args({d, l, 32, kSupport});
       for (int K : {16, 32, 64})
         for (int mode : {kArea, kPolygon}) b->Args({d, l, K, mode});
+      if (d == 2) b->Args({d, l, 32, kAreaCgal});
     }
 }
 

@@ -47,7 +47,7 @@ std::shared_ptr<const ParameterSchema> minkowskiSchema() {
       .doc(
           "how two convex polygons (d = 2) are added: merge = their edges merged by angle, "
           "O(K) per sum; cgal = CGAL::minkowski_sum_2 with an exact kernel (the same "
-          "polygon, about 100 times slower). 3D polytopes: always CGAL::convex_hull_3 of the "
+          "polygon, about 20 times slower). 3D polytopes: always CGAL::convex_hull_3 of the "
           "vertex sums");
   return schema;
 }
