@@ -17,7 +17,10 @@ class BallAffordance final : public AffordanceMetric {
     double total = 0.0;
     for (std::size_t j = 0; j < q.marker_jacobians.size(); ++j)
       total += q.action_sets[j].radius * (q.marker_jacobians[j].transpose() * g).norm();
-    return {total, "ball bound"};
+    AffordanceScore score;
+    score.score = total;
+    score.detail = "ball bound";
+    return score;
   }
   std::string unit() const override { return "loss"; }
 };
