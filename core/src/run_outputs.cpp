@@ -70,6 +70,11 @@ std::string summaryJson(const Pipeline& p, const RunResult& r) {
   json.key("choices").beginObject();  // choice sections: slot -> the chosen label
   for (const ChoiceMade& choice : p.config.choices) json.field(choice.path, choice.label);
   json.endObject();
+  if (!p.contact_nodes.empty()) {  // model nodes; with `contacts: auto` the ranking's best
+    json.key("contacts").beginArray();
+    for (int node : p.contact_nodes) json.value(node);
+    json.endArray();
+  }
   json.field("converged", r.converged);
   json.field("stop_reason", r.stop_reason);
   json.field("steps", r.steps);

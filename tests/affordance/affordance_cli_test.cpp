@@ -126,5 +126,25 @@ TEST(AffordanceCli, AutoWithoutThePerCombinationCountIsAnError) {
   EXPECT_NE(r.err.find("error: contacts (pipeline): `auto` needs"), std::string::npos) << r.err;
 }
 
+// A `contacts: auto` run says which combination it ran: summary.json's `contacts` is the
+// ranking's best (`softafford affordance` on the same file), here a mirror pair of the case
+// symmetric about y = x.
+TEST(AffordanceCli, AnAutoRunNamesTheContactsItRan) {
+  const std::string ranking = test::freshDir("auto_ranking"), run = test::freshDir("auto_run");
+  const test::CliResult ranked = test::runCli(
+      {"affordance", config("symmetric.yaml"), "--out", ranking, "--plugin-path", TEST_PLUGIN_DIR});
+  ASSERT_EQ(ranked.status, 0) << ranked.err;
+  const test::CliResult r = test::runCli({"run", config("symmetric.yaml"), "--out", run, "--set",
+                                          "max_steps=2", "--plugin-path", TEST_PLUGIN_DIR});
+  ASSERT_TRUE(r.status == 0 || r.status == 1) << r.err;
+  const YAML::Node best = test::readJson(ranking + "/summary.json")["best"]["contacts"];
+  const YAML::Node ran = test::readJson(run + "/summary.json")["contacts"];
+  ASSERT_EQ(ran.size(), 2u);
+  ASSERT_EQ(best.size(), 2u);
+  EXPECT_EQ(ran[0].as<int>(), best[0].as<int>());
+  EXPECT_EQ(ran[1].as<int>(), best[1].as<int>());
+  EXPECT_NE(ran[0].as<int>(), ran[1].as<int>());
+}
+
 }  // namespace
 }  // namespace softafford
