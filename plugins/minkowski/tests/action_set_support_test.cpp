@@ -8,17 +8,10 @@
 #include <random>
 
 #include "action_set_support.hpp"
+#include "half_ball.hpp"
 
 namespace softafford::minkowski {
 namespace {
-
-ActionSet halfBall(double radius, const Vector& inward_normal, double inward_radius = 0.0) {
-  ActionSet set;
-  set.radius = radius;
-  set.halfspace_normals = {inward_normal};
-  set.inward_radius = inward_radius;
-  return set;
-}
 
 TEST(ActionSetContains, BallHalfSpacesOffsetsAndInwardBall) {
   ActionSet set = halfBall(1.0, Vector2(1.0, 0.0));  // allowed: x <= 0, |u| <= 1

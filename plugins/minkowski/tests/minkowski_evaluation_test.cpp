@@ -12,6 +12,7 @@
 
 #include "action_set_support.hpp"
 #include "convex_sets.hpp"
+#include "half_ball.hpp"
 #include "minkowski_evaluation.hpp"
 #include "softafford/config_error.hpp"
 
@@ -23,14 +24,6 @@ constexpr double kPi = std::numbers::pi;
 ActionSet disk(double radius) {
   ActionSet set;
   set.radius = radius;
-  return set;
-}
-
-ActionSet halfBall(double radius, const Vector& inward_normal, double inward_radius = 0.0) {
-  ActionSet set;
-  set.radius = radius;
-  set.halfspace_normals = {inward_normal};
-  set.inward_radius = inward_radius;
   return set;
 }
 
