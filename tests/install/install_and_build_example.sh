@@ -63,7 +63,7 @@ if /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
   "$prefix/bin/softafford" plot "$work/run" --out "$work/plots" >"$work/plot.log"
   test "$(head -c 4 "$work/plots/loss.png" | od -An -c | tr -d ' ')" = '211PNG'
 fi
-"$prefix/bin/softafford" compare "$work/run" --json | grep -q "\"name\": \"custom_feature_polygon_area\""
+"$prefix/bin/softafford" compare "$work/run" --json | grep "\"name\": \"custom_feature_polygon_area\"" >/dev/null
 
 # The controller example: plugin, unit test, and its pipeline's figures.
 cmake -S "$source_dir/examples/custom_controller" -B "$work/controller" \
@@ -77,7 +77,7 @@ if grep -q "$source_dir/sdk/include\|$build_dir" "$work/controller/CMakeCache.tx
   exit 1
 fi
 # The test links the installed libsoftafford_testing, which finds the installed plugins.
-ldd "$work/controller/damped_least_squares_test" | grep -q "$prefix/lib.*/libsoftafford_testing.so"
+ldd "$work/controller/damped_least_squares_test" | grep "$prefix/lib.*/libsoftafford_testing.so" >/dev/null
 ctest --test-dir "$work/controller" --output-on-failure >"$work/ctest-controller.log" || {
   cat "$work/ctest-controller.log" >&2
   exit 1
