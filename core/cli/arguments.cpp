@@ -51,6 +51,8 @@ Arguments parseArguments(int argc, char** argv, int first,
       if (used != text.size() || jobs < 1 || jobs > 256)
         throw UsageError("--jobs expects a whole number from 1 to 256, got '" + text + "'");
       args.jobs = jobs;
+    } else if (name == "--show-sets") {
+      args.show_sets.push_back(takeValue());
     } else if (name == "--against") {
       args.against = takeValue();
     } else if (name == "--displacement") {

@@ -21,6 +21,7 @@ struct Arguments {
   std::optional<std::string> out_dir;       ///< --out DIR
   std::optional<std::string> against;       ///< --against PLUGIN (check-model)
   int jobs = 1;                             ///< --jobs N (sweep)
+  std::vector<std::string> show_sets;       ///< --show-sets N1,N2,... (affordance; repeatable)
   std::optional<std::string> displacement;  ///< --displacement X,Y[,Z] (check-model), m
   bool json = false;                        ///< --json
   bool realtime = false;                    ///< --realtime

@@ -21,6 +21,7 @@
 #include "command_support.hpp"
 #include "commands.hpp"
 #include "json_writer.hpp"
+#include "manipulability_sets_output.hpp"
 #include "pipeline.hpp"
 #include "run_logger.hpp"
 #include "run_outputs.hpp"
@@ -47,7 +48,9 @@ constexpr const char* kSweepHelp =
     "Writes DIR/sweep.csv (contacts, affordance, converged, steps, final_total_strain), one row\n"
     "per finished run, and DIR/summary.json: n (converged runs), spearman_rho and spearman_p of\n"
     "affordance against final_total_strain over them, fit_a, fit_b and fit_rmse of the fit\n"
-    "strain = a / affordance + b. Resumes from an existing DIR/sweep.csv. Exit status 0,\n"
+    "strain = a / affordance + b; with a metric that has them, DIR/manipulability_sets.json\n"
+    "of the best combination (as `softafford affordance`). Resumes from an existing\n"
+    "DIR/sweep.csv. Exit status 0,\n"
     "2 configuration error, 3 runtime fault, 130 interrupted.\n";
 
 std::atomic<bool> g_stop{false};
@@ -150,6 +153,9 @@ int commandSweep(int argc, char** argv) {
     const std::string dir =
         args.out_dir ? *args.out_dir : core::freshRunDirectory(p.name + "-sweep");
     fs::create_directories(fs::path(dir) / "runs");
+    if (!ranking.ranked.empty())
+      core::writeManipulabilitySets(p, *p.affordance_plan, ranking,
+                                    {{ranking.ranked.front().nodes, "best"}}, dir);
     const std::string table = (fs::path(dir) / "sweep.csv").string();
     std::vector<core::SweepRow> rows = core::readSweepTable(table);
     std::map<std::string, bool> done;

@@ -1,7 +1,7 @@
 """Figures of SoftAfford runs over time, several runs overlaid (run by `softafford plot`).
 
 usage: plot_runs.py --out DIR (--run LOG_CSV LABEL STRAIN_MAX STRAIN_MIN MEASURE)...
-       plot_runs.py --out DIR (--sweep SWEEP_DIR LABEL)...
+       plot_runs.py --out DIR (--sweep SWEEP_DIR LABEL | --sets SETS_JSON LABEL)...
 
 STRAIN_MAX and STRAIN_MIN are the run's limits.strain_limit bounds ("none" without a limit),
 MEASURE its strain measure. Writes DIR/loss.png, DIR/max_strain.png, DIR/tracking_error.png
@@ -9,7 +9,12 @@ MEASURE its strain measure. Writes DIR/loss.png, DIR/max_strain.png, DIR/trackin
 each file written. With --sweep (a `softafford sweep` directory: sweep.csv, summary.json):
 DIR/sweep.png, the estimated affordance against the final total strain of every run
 (converged filled, others hollow) with the reciprocal fit strain = a / affordance + b and
-Spearman's rho, p and the fit's RMSE (paper Fig. 12), one panel per sweep. Exit status 2 for bad input or a missing matplotlib, 1 for other failures.
+Spearman's rho, p and the fit's RMSE (paper Fig. 12), one panel per sweep. With --sets (a
+manipulability_sets.json of `softafford affordance` or `sweep`): DIR/manipulability_sets.png
+(paper Fig. 7), one row per combination and one panel per marker, each with the single-contact
+manipulability sets J_ij G_j, their Minkowski sum and the marker's loss-decrease direction
+drawn to the sum's reach; 2D only (a 3D file is reported and skipped). Exit status 2 for bad
+input or a missing matplotlib, 1 for other failures.
 Standard library and matplotlib only (Debian's python3-matplotlib), Agg backend.
 """
 
@@ -31,7 +36,7 @@ def fail(message):
 
 
 def parse_arguments(argv):
-    out_dir, runs, sweeps, i = None, [], [], 0
+    out_dir, runs, sweeps, sets, i = None, [], [], [], 0
     while i < len(argv):
         if argv[i] == "--out" and i + 1 < len(argv):
             out_dir = argv[i + 1]
@@ -45,12 +50,15 @@ def parse_arguments(argv):
         elif argv[i] == "--sweep" and i + 2 < len(argv):
             sweeps.append({"dir": argv[i + 1], "label": argv[i + 2]})
             i += 3
+        elif argv[i] == "--sets" and i + 2 < len(argv):
+            sets.append({"path": argv[i + 1], "label": argv[i + 2]})
+            i += 3
         else:
             fail("unexpected argument %r (usage: --out DIR (--run LOG LABEL MAX MIN MEASURE)...)"
                  % argv[i])
-    if out_dir is None or not (runs or sweeps) or (runs and sweeps):
-        fail("expected --out DIR and at least one --run, or at least one --sweep")
-    return out_dir, runs, sweeps
+    if out_dir is None or not (runs or sweeps or sets) or (runs and (sweeps or sets)):
+        fail("expected --out DIR and at least one --run, or at least one --sweep or --sets")
+    return out_dir, runs, sweeps, sets
 
 
 def read_sweep(sweep):
@@ -96,6 +104,91 @@ def draw_sweeps(plt, out_dir, sweeps):
         ax.legend(fontsize="x-small")
     fig.tight_layout()
     path = os.path.join(out_dir, "sweep.png")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    print(path)
+
+
+def read_sets(entry):
+    try:
+        with open(entry["path"]) as f:
+            entry["data"] = json.load(f)
+        entry["combinations"] = entry["data"]["combinations"]
+        entry["dimension"] = int(entry["data"]["dimension"])
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        fail("cannot read the manipulability sets in %s: %s" % (entry["path"], e))
+    return entry
+
+
+def closed(vertices):
+    """x and y in mm of a polygon's vertices, closed."""
+    xs = [1e3 * v[0] for v in vertices]
+    ys = [1e3 * v[1] for v in vertices]
+    return xs + xs[:1], ys + ys[:1]
+
+
+def draw_marker_sets(ax, combination, marker, colors):
+    for j, (vertices, node) in enumerate(zip(marker["contact_sets"], combination["contacts"])):
+        xs, ys = closed(vertices)
+        ax.fill(xs, ys, color=colors[j % len(colors)], alpha=0.35, linewidth=1.0,
+                edgecolor=colors[j % len(colors)],
+                label="J G, contact %d (%.3g mm^2)" % (node, 1e6 * marker["contact_areas"][j]))
+    xs, ys = closed(marker["sum"])
+    ax.fill(xs, ys, facecolor="red", alpha=0.15, linewidth=0)
+    ax.plot(xs, ys, color="red", linewidth=1.5,
+            label="Minkowski sum (%.3g mm^2)" % (1e6 * marker["sum_area"]))
+    w = marker["direction"]
+    norm = math.hypot(w[0], w[1])
+    if norm > 0 and marker["reach"] > 0:
+        reach = 1e3 * marker["reach"]
+        ax.annotate("", xy=(reach * w[0] / norm, reach * w[1] / norm), xytext=(0.0, 0.0),
+                    arrowprops={"arrowstyle": "->", "color": "black", "linewidth": 1.5})
+        # The supporting line of the sum normal to w_i touches it at the arrow's reach.
+        ux, uy = w[0] / norm, w[1] / norm
+        along = [1e3 * (-uy * v[0] + ux * v[1]) for v in marker["sum"]]
+        lo, hi = min(along + [0.0]), max(along + [0.0])
+        lo, hi = lo - 0.1 * (hi - lo), hi + 0.1 * (hi - lo)
+        ax.plot([reach * ux - lo * uy, reach * ux - hi * uy],
+                [reach * uy + lo * ux, reach * uy + hi * ux], color="black",
+                linestyle="--", linewidth=1.0)
+        ax.plot([], [], color="black",
+                label="loss-decrease direction, reach %.3g mm (dashed: support line)" % reach)
+    ax.plot([0.0], [0.0], "k+", markersize=8)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("marker displacement x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize="x-small")
+
+
+def draw_sets(plt, out_dir, entries):
+    rows = [(entry, c) for entry in entries if entry["dimension"] == 2
+            for c in entry["combinations"]]
+    for entry in entries:
+        if entry["dimension"] != 2:
+            print("manipulability sets of %s not drawn: dimension %d (only 2D is drawn)"
+                  % (entry["path"], entry["dimension"]))
+    if not rows:
+        return
+    columns = max(len(c["markers"]) for _, c in rows)
+    fig, axes = plt.subplots(len(rows), columns, figsize=(5.0 * columns, 4.6 * len(rows)),
+                             squeeze=False)
+    colors = [plt.get_cmap("tab10")(k) for k in (0, 2, 4, 6, 8, 9)]
+    for r, (entry, combination) in enumerate(rows):
+        for i in range(columns):
+            ax = axes[r][i]
+            if i >= len(combination["markers"]):
+                ax.set_axis_off()
+                continue
+            draw_marker_sets(ax, combination, combination["markers"][i], colors)
+            rank = " rank %d," % combination["rank"] if combination.get("rank") else ""
+            affordance = combination.get("affordance")
+            ax.set_title("%s %s: contacts %s,%s marker %d\naffordance %s" % (
+                entry["label"], combination["label"],
+                " ".join(str(n) for n in combination["contacts"]), rank, i,
+                "%.3g" % affordance if affordance is not None else "-"), fontsize="small")
+    fig.tight_layout()
+    path = os.path.join(out_dir, "manipulability_sets.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     print(path)
@@ -194,7 +287,7 @@ def draw_actions(ax, runs, colors):
 
 
 def main():
-    out_dir, runs, sweeps = parse_arguments(sys.argv[1:])
+    out_dir, runs, sweeps, sets = parse_arguments(sys.argv[1:])
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -202,9 +295,12 @@ def main():
     except ImportError as e:
         fail("matplotlib is not available to %s (%s): install Debian's python3-matplotlib "
              "(scripts/install-deps)" % (sys.executable, e))
-    if sweeps:
+    if sweeps or sets:
         os.makedirs(out_dir, exist_ok=True)
-        draw_sweeps(plt, out_dir, [read_sweep(sweep) for sweep in sweeps])
+        if sweeps:
+            draw_sweeps(plt, out_dir, [read_sweep(sweep) for sweep in sweeps])
+        if sets:
+            draw_sets(plt, out_dir, [read_sets(entry) for entry in sets])
         return 0
     runs = [read_log(run) for run in runs]
     colors = [plt.get_cmap("tab10")(i % 10) for i in range(len(runs))]

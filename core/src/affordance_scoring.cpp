@@ -1,26 +1,28 @@
 #include "affordance_scoring.hpp"
 
+#include "combination_query.hpp"
+
 namespace softafford::core {
 
 AffordanceOutcome scoreAffordance(Pipeline& p, const Vector& s, const Vector& target) {
-  const int d = p.dimension, l = p.contactCount();
-  Matrix J;
-  const SolveReport report = p.model->jacobian(JacobianMode::Static, J);
-  if (!report.converged) throw RuntimeFault("affordance: Jacobian solve failed: " + report.message);
-  const Matrix marker_jacobian = p.model->markerMatrix() * J;
-  AffordanceQuery query;
-  query.dimension = d;
-  query.contact_nodes = p.contact_nodes;
-  for (int j = 0; j < l; ++j) {
-    query.marker_jacobians.push_back(marker_jacobian.middleCols(d * j, d));
-    ActionSet ball;
-    ball.radius = p.run.affordance_radius;
-    query.action_sets.push_back(ball);
+  const AffordancePlan* plan = p.affordance_plan ? &*p.affordance_plan : nullptr;
+  std::vector<ActionSet> sets;
+  for (int node : p.contact_nodes) {
+    const int k = plan ? candidateIndex(*plan, node) : -1;
+    if (k >= 0) {
+      sets.push_back(plan->candidates[k].action_set);
+    } else {
+      ActionSet ball;
+      ball.radius = p.run.affordance_radius;
+      sets.push_back(ball);
+    }
   }
-  query.dkappa_ds = p.features.jacobian(s);
-  query.kappa = p.features.value(s);
-  query.kappa_target = target;
-  query.weights = p.features.weights();
+  // Without candidates: all contacts held, the model's static Jacobian (one direct solve).
+  const JacobianChoice choice =
+      plan ? jacobianChoice(*plan)
+           : JacobianChoice{CombinedJacobian::Exact, JacobianMode::Static, false};
+  const AffordanceQuery query =
+      combinationQuery(p, p.contact_nodes, std::move(sets), choice, s, target);
   const AffordanceScore score = p.affordance->score(query);
   return {score.score, p.affordance->unit(), score.detail};
 }

@@ -70,9 +70,21 @@ std::string plotLabel(const RunRecord& run) {
 
 int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_dir) {
   std::vector<RunRecord> runs;
-  std::vector<std::string> sweeps;
+  std::vector<std::string> sweeps, sets;
   std::vector<Diagnostic> errors;
   for (const auto& dir : run_dirs) {
+    const fs::path sets_file = fs::path(dir) / "manipulability_sets.json";
+    if (fs::exists(sets_file)) sets.push_back(dir);
+    if (fs::exists(fs::path(dir) / "ranking.csv") && !fs::exists(fs::path(dir) / "sweep.csv")) {
+      if (!fs::exists(sets_file))
+        errors.push_back(fileError(sets_file.string(),
+                                   "expected the ranking's manipulability sets: not found "
+                                   "(`softafford affordance` writes them when its metric has "
+                                   "sets, e.g. minkowski)")
+                             .diagnostics()
+                             .front());
+      continue;
+    }
     if (fs::exists(fs::path(dir) / "sweep.csv")) {
       sweeps.push_back(dir);
       if (!fs::exists(fs::path(dir) / "summary.json"))
@@ -93,8 +105,9 @@ int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_di
     }
   }
   if (!errors.empty()) throw ConfigError(errors);
-  if (!sweeps.empty() && !runs.empty())
-    throw fileError(sweeps.front(), "expected sweep directories or run directories, not both");
+  if ((!sweeps.empty() || !sets.empty()) && !runs.empty())
+    throw fileError(sweeps.empty() ? sets.front() : sweeps.front(),
+                    "expected sweep or affordance directories, or run directories, not both");
 
   const std::string python = plotInterpreter();
   if (access(python.c_str(), X_OK) != 0)
@@ -116,6 +129,9 @@ int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_di
   for (const auto& sweep : sweeps)
     args.insert(args.end(),
                 {"--sweep", sweep, fs::path(sweep).lexically_normal().filename().string()});
+  for (const auto& dir : sets)
+    args.insert(args.end(), {"--sets", (fs::path(dir) / "manipulability_sets.json").string(),
+                             fs::path(dir).lexically_normal().filename().string()});
   for (const auto& run : runs) {
     args.insert(args.end(), {"--run", (fs::path(run.dir) / "log.csv").string(), plotLabel(run),
                              optionalText(run.strain_limit), optionalText(run.strain_limit_min),

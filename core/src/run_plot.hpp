@@ -29,7 +29,9 @@ std::string plotLabel(const RunRecord& run);
 /// RuntimeFault when the script fails otherwise.
 /// A directory with a sweep.csv is a `softafford sweep`'s: sweep directories (not mixed with
 /// runs) are drawn into out_dir/sweep.png instead, affordance against final total strain
-/// with the reciprocal fit (paper Fig. 12).
+/// with the reciprocal fit (paper Fig. 12). A directory with a manipulability_sets.json (a
+/// `softafford affordance` one, which has ranking.csv and needs the file, or a sweep's) is
+/// also drawn into out_dir/manipulability_sets.png (paper Fig. 7; 2D only).
 int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_dir);
 
 }  // namespace softafford::core

@@ -11,7 +11,8 @@ add_library(softafford_minkowski_impl STATIC
   src/action_set_support.cpp
   src/manipulability.cpp
   src/minkowski_evaluation.cpp
-  src/minkowski_metric.cpp)
+  src/minkowski_metric.cpp
+  src/minkowski_sets.cpp)
 target_link_libraries(softafford_minkowski_impl PUBLIC SoftAfford::sdk softafford_minkowski_geometry)
 target_include_directories(softafford_minkowski_impl PUBLIC src)
 set_target_properties(softafford_minkowski_impl softafford_minkowski_geometry PROPERTIES

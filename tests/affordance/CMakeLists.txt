@@ -1,6 +1,7 @@
 # The affordance ranking (core/src/affordance_ranking.hpp, candidate_jacobians.hpp): the
 # distance filter, exact Jacobians against direct solves, a ranking known by symmetry, the
-# `affordance` CLI and its errors, `contacts: auto`, and the validation sweep's subset.
+# `affordance` CLI and its errors, `contacts: auto` (and its run's score), the manipulability
+# sets file and figure (Fig. 7), and the validation sweep's subset.
 set(affordance_test_defs
   SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
   TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
@@ -16,6 +17,7 @@ foreach(src ${affordance_tests})
   target_link_libraries(${name} PRIVATE softafford_core GTest::gtest_main yaml-cpp)
   target_compile_definitions(${name} PRIVATE ${affordance_test_defs})
   add_dependencies(${name} softafford softafford_plugin_test_affordance softafford_plugin_pd
+                   softafford_plugin_minkowski
                    softafford_plugin_sim_tissue softafford_plugin_distance
                    softafford_plugin_jacobian_transpose softafford_plugin_mpc)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

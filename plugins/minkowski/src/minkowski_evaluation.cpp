@@ -9,6 +9,7 @@
 #include "action_set_support.hpp"
 #include "convex_sets.hpp"
 #include "manipulability.hpp"
+#include "minkowski_sets.hpp"
 #include "softafford/config_error.hpp"
 
 namespace softafford::minkowski {
@@ -22,7 +23,8 @@ std::string shape(const Matrix& m) {
   return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
 }
 
-/// Checks the sizes; returns the number of markers e.
+}  // namespace
+
 int checkedMarkerCount(const AffordanceQuery& q) {
   const int d = q.dimension;
   if (d != 2 && d != 3) misfit("dimension " + std::to_string(d) + ", expected 2 or 3");
@@ -51,24 +53,6 @@ int checkedMarkerCount(const AffordanceQuery& q) {
                std::to_string(d));
   return static_cast<int>(rows / d);
 }
-
-/// The hull of M P, P the hull of an action set's support points (M: out x d). Only P's
-/// vertices are mapped, but the hull is taken again: rounding can dent a mapped polygon, and
-/// CGAL's Minkowski sum needs simple polygons.
-ConvexSet mappedHull(const ConvexSet& hull, const Matrix& M) {
-  std::vector<Vector> image;
-  image.reserve(hull.vertices.size());
-  for (const Vector& v : hull.vertices) image.push_back(M * v);
-  return convexHull(image, static_cast<int>(M.rows()));
-}
-
-ConvexSet sumOf(const std::vector<ConvexSet>& sets, PolygonSum method) {
-  ConvexSet total = sets.front();
-  for (std::size_t j = 1; j < sets.size(); ++j) total = minkowskiSum(total, sets[j], method);
-  return total;
-}
-
-}  // namespace
 
 MinkowskiEvaluation evaluate(const AffordanceQuery& q, const MinkowskiOptions& options,
                              bool with_polygon) {
@@ -109,7 +93,7 @@ MinkowskiEvaluation evaluate(const AffordanceQuery& q, const MinkowskiOptions& o
       std::vector<ConvexSet> mapped;
       for (int j = 0; j < l; ++j)
         mapped.push_back(mappedHull(hulls[j], markerBlock(q.marker_jacobians[j], i, d)));
-      const ConvexSet aggregated = sumOf(mapped, options.polygon_sum);
+      const ConvexSet aggregated = minkowskiSumOf(mapped, options.polygon_sum);
       result.marker_areas.push_back(aggregated.measure);
       area += aggregated.measure;
       if (per_marker_polygon) per_marker += supportValue(aggregated, w.segment(d * i, d));
@@ -122,7 +106,7 @@ MinkowskiEvaluation evaluate(const AffordanceQuery& q, const MinkowskiOptions& o
     std::vector<ConvexSet> mapped;
     for (int j = 0; j < l; ++j)
       mapped.push_back(mappedHull(hulls[j], q.dkappa_ds * q.marker_jacobians[j]));
-    result.polygon = supportValue(sumOf(mapped, options.polygon_sum), g);
+    result.polygon = supportValue(minkowskiSumOf(mapped, options.polygon_sum), g);
   }
   if (with_polygon && d == 2) {
     result.polygon_gap_bound = 0.0;

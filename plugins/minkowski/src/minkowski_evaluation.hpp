@@ -51,6 +51,9 @@ struct MinkowskiEvaluation {
   Matrix manipulability;
 };
 
+/// Checks the query's sizes (as evaluate()); returns the number of markers e.
+int checkedMarkerCount(const AffordanceQuery& query);
+
 /// Evaluates `query`. `with_polygon`: also Delta L_m from the aggregated sets (always when
 /// options.affordance is Polygon). Throws RuntimeFault when the query's sizes do not fit
 /// (d not 2 or 3, Jacobians not (d*e) x d, dkappa/ds not o x (d*e), kappa / kappa* / weights

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "minkowski_sets.hpp"
 #include "softafford/choice_table.hpp"
 #include "softafford/config_error.hpp"
 
@@ -79,6 +80,15 @@ AffordanceScore MinkowskiMetric::score(const AffordanceQuery& query) const {
                   ", Y_max=" + number(result.manipulability.maxCoeff()) +
                   ", K=" + std::to_string(options_.vertices);
   return score;
+}
+
+std::optional<ManipulabilitySets> MinkowskiMetric::manipulabilitySets(
+    const AffordanceQuery& query) const {
+  try {
+    return minkowski::manipulabilitySets(query, options_);
+  } catch (const std::invalid_argument& e) {
+    throw RuntimeFault(std::string("minkowski: ") + e.what());
+  }
 }
 
 }  // namespace softafford::minkowski

@@ -4,7 +4,8 @@
 include(GoogleTest)
 add_executable(softafford_minkowski_test
   action_set_support_test.cpp
-  minkowski_evaluation_test.cpp)
+  minkowski_evaluation_test.cpp
+  minkowski_sets_test.cpp)
 target_link_libraries(softafford_minkowski_test PRIVATE softafford_minkowski_impl GTest::gtest_main)
 gtest_discover_tests(softafford_minkowski_test)
 

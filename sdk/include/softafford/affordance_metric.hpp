@@ -2,10 +2,12 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "softafford/action_set.hpp"
+#include "softafford/manipulability_sets.hpp"
 #include "softafford/types.hpp"
 
 namespace softafford {
@@ -45,6 +47,12 @@ class AffordanceMetric {
   virtual AffordanceScore score(const AffordanceQuery& query) const = 0;
   /// The unit of score() for reports, e.g. "m^2" or "loss units".
   virtual std::string unit() const = 0;
+  /// The manipulability sets of one combination, for figures (`softafford affordance` writes
+  /// the best combination's to manipulability_sets.json). Optional: a metric without such
+  /// sets returns none (the default). Throws RuntimeFault as score() does.
+  virtual std::optional<ManipulabilitySets> manipulabilitySets(const AffordanceQuery&) const {
+    return std::nullopt;
+  }
 };
 
 }  // namespace softafford

@@ -20,7 +20,8 @@
 // 5: AffordanceScore gains area_metric and per_contact.
 // 6: DeformationModel::providesContactJacobians() and contactJacobians() (optional);
 //    ControlLimits::action_sets.
-#define SOFTAFFORD_ABI_VERSION 6
+// 7: AffordanceMetric::manipulabilitySets() (optional; manipulability_sets.hpp).
+#define SOFTAFFORD_ABI_VERSION 7
 #endif
 
 #define SOFTAFFORD_STRINGIFY_DETAIL(x) #x
