@@ -1,4 +1,4 @@
-# The affordance ranking: all pairs of setup.md's 27 candidates, all triples of the 59 free
+# The affordance ranking: all pairs of setup.md's 27 candidates, all triples of the 60 free
 # boundary nodes of a finer mesh, superposition and exact Jacobians (issue 11's targets).
 add_executable(affordance_bench affordance_bench.cpp)
 target_link_libraries(affordance_bench PRIVATE softafford_core benchmark::benchmark_main)

@@ -2,7 +2,9 @@
 // iteration ranks a freshly built pipeline (model at rest, no warm start), so the model's
 // one contactJacobians() solve with all candidates held is timed with the scoring.
 //   RankPairs27: the 325 pairs (of 351) of setup.md's 27 candidates 0.02 m apart, 121 nodes
-//   RankTriples59: the 22950 triples (of 32509) of the 59 free boundary nodes, 441 nodes
+//   RankPairs27All: all 351 pairs of them (min_distance 0: none filtered), the issue's target
+//   RankTriples60: the triples 0.02 m apart (of C(60, 3) = 34220) of the 60 free boundary
+//     nodes of a 462-node sheet (triples_fine.yaml)
 // Argument 0: superposition, 1: exact. The metric is `minkowski` by support functions
 // (affordance: support) without its CGAL area metric (area_metric: false) -- the area
 // metric's cost is the plugin's, see AreaMetric variants.
@@ -20,24 +22,24 @@ namespace {
 
 /// `contacts` replaces the config's `auto` (nodes of the model that the world can grasp).
 std::unique_ptr<core::Pipeline> build(const std::string& file, const std::string& contacts,
-                                      bool exact, bool area_metric) {
+                                      bool exact, bool area_metric, bool filtered) {
   static core::RunLogger logger;
   static core::PluginRegistry registry({PLUGIN_DIR}, logger);
   const std::vector<std::string> overrides = {
       "affordance.jacobian=" + std::string(exact ? "exact" : "superposition"),
       "affordance.metric.area_metric=" + std::string(area_metric ? "true" : "false"),
-      "contacts=" + contacts};
+      "contacts=" + contacts, "affordance.min_distance=" + std::string(filtered ? "0.02" : "0")};
   return core::buildPipeline(core::loadPipelineConfig(file, overrides, registry), registry);
 }
 
 void rank(benchmark::State& state, const std::string& file, const std::string& contacts,
-          bool area_metric) {
+          bool area_metric, bool filtered = true) {
   const bool exact = state.range(0) == 1;
   double jacobian_ms = 0, scoring_ms = 0;
   std::size_t scored = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    auto p = build(file, contacts, exact, area_metric);
+    auto p = build(file, contacts, exact, area_metric, filtered);
     state.ResumeTiming();
     const core::AffordanceRanking r = core::rankCombinations(*p, *p->affordance_plan);
     benchmark::DoNotOptimize(r.ranked.data());
@@ -58,16 +60,20 @@ const std::string kTriples = std::string(BENCH_CONFIG_DIR) + "/triples_fine.yaml
 void RankPairs27(benchmark::State& state) {
   rank(state, kPairs, "[55, 98]", false);
 }
+void RankPairs27All(benchmark::State& state) {
+  rank(state, kPairs, "[55, 98]", false, false);
+}
 void RankPairs27AreaMetric(benchmark::State& state) {
   rank(state, kPairs, "[55, 98]", true);
 }
-void RankTriples59(benchmark::State& state) {
-  rank(state, kTriples, "[420, 440]", false);
+void RankTriples60(benchmark::State& state) {
+  rank(state, kTriples, "[440, 461]", false);
 }
 
 BENCHMARK(RankPairs27)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(RankPairs27All)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(RankPairs27AreaMetric)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(RankTriples59)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(RankTriples60)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 }  // namespace softafford

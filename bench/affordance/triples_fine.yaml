@@ -1,4 +1,6 @@
-# All triples of the 59 free boundary nodes of the 441-node sheet (affordance_bench).
+# All triples of 60 candidates on a finer mesh (issue 11's Performance): the 60 free boundary
+# nodes of a 0.105 m x 0.1 m sheet of 22 x 21 nodes (462, spacing 5 mm; the bottom row
+# fixed), C(60, 3) = 34220 triples before the 0.02 m filter (affordance_bench).
 name: triples_fine
 seed: 1
 dt: 0.01
@@ -10,7 +12,7 @@ stop:
 
 model:
   plugin: pd
-  mesh: {generate: rectangle, size: [0.1, 0.1], spacing: 0.005}   # 441 nodes
+  mesh: {generate: rectangle, size: [0.105, 0.1], spacing: 0.005}   # 22 x 21 = 462 nodes
   fixed: {plane: {point: [0.0, 0.0], normal: [0.0, 1.0], tolerance: 1.0e-6}}
   youngs_modulus: 1.0e4
   poisson_ratio: 0.4
@@ -58,6 +60,6 @@ affordance:
   jacobian: superposition                             # the paper's; `exact` holds both
   enforce_action_sets: true
   max_combinations: 40000
-  candidates:                                         # the 59 free boundary nodes
+  candidates:                                         # the 60 free boundary nodes
     - {boundary: {every: 1}, action_set: half_ball, inward_radius: 5.0e-5}
 
