@@ -4,7 +4,7 @@
 // areas, the Minkowski sum's support = the sum of supports, Brunn-Minkowski, the ranking's
 // score and area metric); `softafford plot` draws manipulability_sets.png from it. And a
 // `contacts: auto` run scores its contacts as the ranking scored its best (candidate action
-// sets, the ranking's Jacobian mode).
+// sets, the ranking's Jacobian mode); a sweep writes its best combination's sets.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -223,6 +223,33 @@ TEST(ManipulabilitySetsCli, BadRequestsAndAMetricWithoutSets) {
                                 "manipulability sets"),
             std::string::npos)
       << plot.err;
+}
+
+// A sweep writes the best combination's sets too: the pair of sweep.csv's largest
+// affordance (the sweep's runs are cut to one step: only the ranking matters here).
+TEST(ManipulabilitySetsCli, ASweepWritesTheBestCombinationsSets) {
+  const std::string dir = test::freshDir("sets-sweep");
+  const test::CliResult r = test::runCli(with(
+      {"sweep", config("sweep_subset.yaml"), "--out", dir, "--jobs", "2", "--set", "max_steps=1"},
+      kMinkowski));
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream table(dir + "/sweep.csv");
+  std::string line, best;
+  double largest = -1.0;
+  std::getline(table, line);
+  while (std::getline(table, line)) {
+    std::stringstream ss(line);
+    std::string contacts, affordance;
+    std::getline(ss, contacts, ',');
+    std::getline(ss, affordance, ',');
+    if (std::stod(affordance) > largest) largest = std::stod(affordance), best = contacts;
+  }
+  const YAML::Node c = test::readJson(dir + "/manipulability_sets.json")["combinations"];
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0]["contacts"][0].as<std::string>() + " " + c[0]["contacts"][1].as<std::string>(),
+            best);
+  EXPECT_EQ(c[0]["rank"].as<int>(), 1);
+  EXPECT_NEAR(c[0]["affordance"].as<double>(), largest, 1e-6 * largest);
 }
 
 // Before this was fixed the run scored balls of max_action_norm with all contacts held:
