@@ -254,7 +254,8 @@ TEST(ManipulabilitySetsCli, ASweepWritesTheBestCombinationsSets) {
 
 // Before this was fixed the run scored balls of max_action_norm with all contacts held:
 // 4.05e-7 against the ranking's 5.52e-7 for the best pair of configs/paper/
-// affordance_83_93.yaml. Measured now: relative 3.6e-10 (superposition, 113 115) and 2.9e-9
+// affordance_83_93.yaml, and on this file 4.054e-8 against 5.517e-8 (superposition; that
+// build fails this test). Measured now: relative 3.6e-10 (superposition, 113 115) and 2.9e-9
 // (exact, 76 115).
 TEST(ManipulabilitySetsCli, AnAutoRunScoresItsContactsAsTheRankingDid) {
   for (const char* mode : {"superposition", "exact"}) {
