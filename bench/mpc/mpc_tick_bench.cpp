@@ -3,7 +3,10 @@
 //   (det F in [0, 1.4]; provable pruning on, as the plugin runs), linearised at the state;
 // - tick: the whole control tick of a run, model step with the last action + the model's
 //   static Jacobian and strain gradient + MPC h = 3 + the features at the predicted markers
-//   (MpcController::computeAction does the last three), along a moving state.
+//   (MpcController::computeAction does the last three), along a moving state; the counters
+//   split the CPU time of a tick (thread clock, ms): step, features at the measured markers,
+//   and computeAction's stages (MpcStageTimes: Jacobian with M = Phi J, strain eps and G,
+//   S = G J, the solve).
 // Scenes: `pretension` (experiment 1: the 121-node PD sheet, contacts 55 and 98, markers 93
 // and 105, distance x1.10 with the line deviations, a_max 2e-4 m, pre-stretched by 10 static
 // pushes) and `liver` (experiment 5: configs/meshes/liver.msh, 1309 nodes, 5760 tets, base
@@ -21,6 +24,7 @@
 #include "softafford/feature_function.hpp"
 #include "softafford/mesh_io.hpp"
 #include "test_features.hpp"
+#include "thread_cpu_clock.hpp"
 
 #ifndef SOFTAFFORD_CONFIG_DIR
 #error "SOFTAFFORD_CONFIG_DIR must name the repository's configs/ folder"
@@ -94,8 +98,21 @@ Scene liver() {
 enum class Which { Pretension, PretensionHessian, Liver };
 
 Scene& scene(Which which) {
-  static Scene p = pretension(false), ph = pretension(true), l = liver();
-  return which == Which::Liver ? l : which == Which::PretensionHessian ? ph : p;
+  // Built on first use, so that a filtered run builds only its scene.
+  switch (which) {
+    case Which::Liver: {
+      static Scene l = liver();
+      return l;
+    }
+    case Which::PretensionHessian: {
+      static Scene ph = pretension(true);
+      return ph;
+    }
+    default: {
+      static Scene p = pretension(false);
+      return p;
+    }
+  }
 }
 
 MpcControllerOptions options(int horizon) {
@@ -128,14 +145,29 @@ void tickBench(benchmark::State& state, Which which) {
   const Vector q0 = s.model->positions(), v0 = s.model->velocities();
   MpcController controller(options(3));
   controller.reset(s.d, s.l, s.model->markerCount());
+  controller.recordStageTimes(true);
   Vector action = Vector::Zero(s.d * s.l);
   int ticks = 0;
-  double solve_s = 0.0;
+  // CPU time per stage (thread clock), summed over the ticks.
+  double step_s = 0.0, input_s = 0.0, jacobian_s = 0.0, strain_s = 0.0, gj_s = 0.0, solve_s = 0.0,
+         total_s = 0.0, evaluations = 0.0;
   for (auto _ : state) {
+    const double t0 = threadCpuSeconds();
     s.model->step(action);  // the core steps the model with the applied action
+    const double t1 = threadCpuSeconds();
     const ControlInput in = s.input();
+    const double t2 = threadCpuSeconds();
     action = controller.computeAction(in);
-    solve_s += controller.lastResult().solve_time_s;
+    const double t3 = threadCpuSeconds();
+    const MpcStageTimes& st = controller.lastStageTimes();
+    step_s += t1 - t0;
+    input_s += t2 - t1;
+    jacobian_s += st.jacobian;
+    strain_s += st.strain;
+    gj_s += st.strain_jacobian;
+    solve_s += st.solve;
+    evaluations += controller.lastResult().evaluations;
+    total_s += t3 - t0;
     if (++ticks % 100 == 0) {  // back to the start: the state stays in the task's range
       state.PauseTiming();
       s.model->setState(q0, v0);
@@ -145,7 +177,15 @@ void tickBench(benchmark::State& state, Which which) {
     }
   }
   s.model->setState(q0, v0);
-  state.counters["mpc_solve_ms"] = ticks > 0 ? 1e3 * solve_s / ticks : 0.0;
+  const double per_tick = ticks > 0 ? 1e3 / ticks : 0.0;  // ms per tick
+  state.counters["cpu_tick_ms"] = total_s * per_tick;
+  state.counters["step_ms"] = step_s * per_tick;
+  state.counters["features_ms"] = input_s * per_tick;
+  state.counters["jacobian_ms"] = jacobian_s * per_tick;
+  state.counters["strain_ms"] = strain_s * per_tick;
+  state.counters["GJ_ms"] = gj_s * per_tick;
+  state.counters["mpc_solve_ms"] = solve_s * per_tick;
+  state.counters["evaluations"] = ticks > 0 ? evaluations / ticks : 0.0;
 }
 
 void pretensionSolve(benchmark::State& state) {

@@ -8,6 +8,7 @@
 
 #include "softafford/config_error.hpp"
 #include "strain_rows.hpp"
+#include "thread_cpu_clock.hpp"
 
 namespace softafford::mpc {
 namespace {
@@ -76,6 +77,14 @@ MpcProblem MpcController::buildProblem(const ControlInput& input) {
         "needs a per-step action bound: set limits.max_action_norm or limits.max_speed in the "
         "pipeline");
 
+  const bool timed = record_stage_times_;
+  double clock = timed ? threadCpuSeconds() : 0.0;
+  const auto lap = [&clock, timed](double& stage) {
+    if (!timed) return;
+    const double now = threadCpuSeconds();
+    stage = now - clock;
+    clock = now;
+  };
   const SolveReport report = model->jacobian(options_.jacobian, jacobian_);
   if (!report.converged && !report.fixed_budget)
     throw fault(std::string("the model's ") + jacobianModeName(options_.jacobian) +
@@ -99,6 +108,7 @@ MpcProblem MpcController::buildProblem(const ControlInput& input) {
   p.max_action_norm = input.limits.max_action_norm;
   p.markers = input.markers;
   p.marker_jacobian = phi * jacobian_;
+  lap(stage_times_.jacobian);
   p.kappa_target = input.kappa_target;
   p.weights = input.weights;
   p.half_spaces = options_.half_spaces;
@@ -117,7 +127,9 @@ MpcProblem MpcController::buildProblem(const ControlInput& input) {
     LinearStrain strain;
     SparseMatrix gradient;
     model->strain(limit.measure, strain.current, &gradient);
+    lap(stage_times_.strain);
     strain.jacobian = strainActionJacobian(gradient, jacobian_);
+    lap(stage_times_.strain_jacobian);
     strain.min = limit.min + options_.strain_margin;
     strain.max = limit.max - options_.strain_margin;
     if (!(strain.min < strain.max))
@@ -134,12 +146,15 @@ MpcProblem MpcController::buildProblem(const ControlInput& input) {
 Vector MpcController::computeAction(const ControlInput& input) {
   if (metrics_.size() != metricNames().size())
     metrics_.assign(metricNames().size(), std::numeric_limits<double>::quiet_NaN());
+  stage_times_ = MpcStageTimes{};
   const MpcProblem problem = buildProblem(input);
+  const double solve_start = record_stage_times_ ? threadCpuSeconds() : 0.0;
   try {
     last_ = solver_.solve(problem, *input.features);
   } catch (const std::invalid_argument& e) {
     throw fault(std::string("inconsistent problem: ") + e.what());
   }
+  if (record_stage_times_) stage_times_.solve = threadCpuSeconds() - solve_start;
   if (last_.first_action.size() != problem.actionSize() || !last_.first_action.allFinite())
     throw fault("the solver returned no finite action");
   previous_plan_ = last_.actions;

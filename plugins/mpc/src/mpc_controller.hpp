@@ -29,6 +29,14 @@
 
 namespace softafford::mpc {
 
+/// CPU time (s, of the calling thread) of the stages of the last computeAction().
+struct MpcStageTimes {
+  double jacobian = 0.0;         ///< the model's deformation Jacobian J (and M = Phi J)
+  double strain = 0.0;           ///< eps_0 and G = d eps / dq from the model
+  double strain_jacobian = 0.0;  ///< S = G J
+  double solve = 0.0;            ///< MpcSolver::solve (rows, NLopt, prediction)
+};
+
 class MpcController : public Controller {
  public:
   MpcController(const Value& params, const PluginContext& context);
@@ -49,6 +57,10 @@ class MpcController : public Controller {
 
   /// The last solve's full result (plan, prediction, solver figures).
   const MpcResult& lastResult() const { return last_; }
+  /// The CPU-time split of the last computeAction() (benchmarks), all zero unless
+  /// recordStageTimes(true) was called (each lap is a system call of about a microsecond).
+  const MpcStageTimes& lastStageTimes() const { return stage_times_; }
+  void recordStageTimes(bool on) { record_stage_times_ = on; }
 
  private:
   MpcProblem buildProblem(const ControlInput& input);
@@ -60,6 +72,8 @@ class MpcController : public Controller {
   std::vector<double> metrics_;
   std::string status_;
   Matrix jacobian_;
+  MpcStageTimes stage_times_;
+  bool record_stage_times_ = false;
 };
 
 }  // namespace softafford::mpc
