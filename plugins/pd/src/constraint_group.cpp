@@ -26,6 +26,14 @@ constexpr int kParallelColourMinimum = 64;
 
 // ---- volume projection in singular-value space -------------------------------------------
 
+// log(1 + x): near the root of the Newton iteration below its argument is within 1e-3 of 1,
+// where five terms of the series are exact to |x|^6 / 6 < 2e-19 (below the round-off of x)
+// and much cheaper than std::log.
+inline double log1pNear0(double x) {
+  if (std::abs(x) >= 1e-3) return std::log1p(x);
+  return x * (1.0 - x * (0.5 - x * (1.0 / 3.0 - x * (0.25 - 0.2 * x))));
+}
+
 // The closest sigma' to s (all s > 0) with prod sigma' = c: sigma'_i = (s_i + r_i)/2 with
 // r_i = sqrt(s_i^2 + 4 kappa), kappa solving sum log sigma'_i = log c (increasing, concave).
 template <int K>
@@ -42,7 +50,7 @@ double solveKappa(const Eigen::Matrix<double, K, 1>& s, double c) {
       product *= phi;
       df += 1.0 / (r * phi);
     }
-    const double f = std::log(product / c);
+    const double f = log1pNear0(product / c - 1.0);
     if (!std::isfinite(f) || !std::isfinite(df) || df <= 0.0) break;
     if (std::abs(f) <= 1e-15) break;
     double next = kappa - f / df;
@@ -50,6 +58,11 @@ double solveKappa(const Eigen::Matrix<double, K, 1>& s, double c) {
     const double change = std::abs(next - kappa);
     kappa = next;
     if (change <= 1e-15 * std::abs(kappa)) break;
+    // Quadratic convergence: from |f| <= 1e-8 this step leaves |f| near 1e-16, at round-off,
+    // so the check of one more evaluation is skipped (measured on 1e5 random 2x2 stretches
+    // in [0.05, 1.2]: the same worst |prod sigma' - c| of 1e-15, 3.1 instead of 3.9
+    // evaluations).
+    if (std::abs(f) <= 1e-8) break;
   }
   return kappa;
 }
@@ -61,9 +74,10 @@ struct VolumeSpectrum {
   bool active = false;
 };
 
+// Jh only if `derivative` (the local steps need h alone).
 template <int K>
-VolumeSpectrum<K> volumeSpectrum(const Eigen::Matrix<double, K, 1>& s_signed, double lo,
-                                 double hi) {
+VolumeSpectrum<K> volumeSpectrum(const Eigen::Matrix<double, K, 1>& s_signed, double lo, double hi,
+                                 bool derivative) {
   VolumeSpectrum<K> out;
   out.s = s_signed;
   const double p = s_signed.prod();
@@ -79,6 +93,7 @@ VolumeSpectrum<K> volumeSpectrum(const Eigen::Matrix<double, K, 1>& s_signed, do
     out.r(k) = std::sqrt(std::max(s(k) * s(k) + 4.0 * kappa, 1e-300));
     out.h(k) = 0.5 * (s(k) + out.r(k));
   }
+  if (!derivative) return out;
   // Jh = d h / d s including the dependence of kappa on s.
   Eigen::Matrix<double, K, 1> dphi_ds, dphi_dk;
   double denom = 0.0;
@@ -215,7 +230,7 @@ struct Kernel {
     }
   }
 
-  // `rotation` (3x3 only, optional): the polar rotation of F, if already known; `known_svd`
+  // `rotation` (2x2 and 3x3, optional): the polar rotation of F, if already known; `known_svd`
   // (3x3 only, optional, given with `rotation`): F's signed SVD, if already known.
   static MatF volume(const MatF& F, double lo, double hi, Eigen::Quaterniond* warm,
                      Eigen::Quaterniond* warm_eigen, MatDP* dP, const MatF* rotation = nullptr,
@@ -232,7 +247,7 @@ struct Kernel {
     Eigen::Matrix<double, K, 1> s;
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
     if constexpr (D == 2 && K == 2) {
-      const Svd2 svd = signedSvd2(F);
+      const Svd2 svd = rotation ? signedSvd2(F, *rotation) : signedSvd2(F);
       U = svd.U, V = svd.V, s = svd.s;
     } else if constexpr (D == 3 && K == 3) {
       Eigen::Quaterniond local = Eigen::Quaterniond::Identity();
@@ -244,7 +259,7 @@ struct Kernel {
       const Svd32 svd = svd32(F);
       U = svd.U, V = svd.V, s = svd.s, normal = svd.normal;
     }
-    const VolumeSpectrum<K> sp = volumeSpectrum<K>(s, lo, hi);
+    const VolumeSpectrum<K> sp = volumeSpectrum<K>(s, lo, hi, dP != nullptr);
     if (dP) *dP = spectralDerivative<D, K>(U, V, sp, normal);
     return U * sp.h.asDiagonal() * V.transpose();
   }

@@ -11,7 +11,8 @@ namespace softafford::pd {
 Mat2 polarRotation2(const Mat2& F, double* trace_s) {
   const double x = F(0, 0) + F(1, 1);
   const double y = F(1, 0) - F(0, 1);
-  const double r = std::hypot(x, y);
+  // Deformation gradients are far from over- and underflow: no need for hypot's scaling.
+  const double r = std::sqrt(x * x + y * y);
   Mat2 R = Mat2::Identity();
   if (r > 0.0) {
     const double c = x / r, s = y / r;
@@ -98,15 +99,30 @@ Mat3 polarRotation3(const Mat3& F, Eigen::Quaterniond& q) {
 }
 
 Svd2 signedSvd2(const Mat2& F) {
+  return signedSvd2(F, polarRotation2(F));
+}
+
+Svd2 signedSvd2(const Mat2& F, const Mat2& R) {
   Svd2 out;
-  const Mat2 R = polarRotation2(F);
   Mat2 S = R.transpose() * F;
   const double p = S(0, 0), r = S(1, 1), c = 0.5 * (S(0, 1) + S(1, 0));
   const double mean = 0.5 * (p + r), half = 0.5 * (p - r);
-  const double radius = std::hypot(half, c);
+  const double radius = std::sqrt(half * half + c * c);
   out.s = Eigen::Vector2d(mean + radius, mean - radius);
-  const double phi = 0.5 * std::atan2(c, half);
-  const double cp = std::cos(phi), sp = std::sin(phi);
+  // V rotates by phi = atan2(c, half) / 2 in (-pi/2, pi/2]: cos phi >= 0 and sin phi has the
+  // sign of c, from the half-angle formulas of cos 2 phi = half / radius and sin 2 phi =
+  // c / radius (the larger of the two roots taken, the other from sin 2 phi = 2 sin cos).
+  double cp = 1.0, sp = 0.0;
+  if (radius > 0.0) {
+    const double cos2 = half / radius, sin2 = c / radius;
+    if (cos2 >= 0.0) {
+      cp = std::sqrt(0.5 * (1.0 + cos2));
+      sp = sin2 / (2.0 * cp);
+    } else {
+      sp = std::copysign(std::sqrt(0.5 * (1.0 - cos2)), sin2);
+      cp = sin2 / (2.0 * sp);
+    }
+  }
   out.V << cp, -sp, sp, cp;
   out.U = R * out.V;
   return out;

@@ -45,6 +45,8 @@ struct Svd32 {
 };
 
 Svd2 signedSvd2(const Mat2& F);
+/// The same given F's polar rotation R = polarRotation2(F).
+Svd2 signedSvd2(const Mat2& F, const Mat2& R);
 /// `R` is the polar rotation of F (from polarRotation3). `warm` (optional) holds the
 /// eigenvectors of the previous call for this element as a quaternion and is updated.
 Svd3 signedSvd3(const Mat3& F, const Mat3& R, Eigen::Quaterniond* warm = nullptr);

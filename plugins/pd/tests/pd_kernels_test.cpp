@@ -177,6 +177,35 @@ TEST(PdKernels, PolarDecompositionsAreProperAndSymmetric) {
   const Mat2 F2 = randomF(2, 2, 0.4, 2);
   const Svd2 s2 = signedSvd2(F2);
   EXPECT_LT((s2.U * s2.s.asDiagonal() * s2.V.transpose() - F2).norm(), 1e-13);
+  // The half-angle branches of V (no trigonometry): each quadrant of 2 phi, the branch point
+  // (a stretch along y: 2 phi = pi), an isotropic and an inverted F. U, V proper rotations,
+  // s sorted descending.
+  const double deg = 3.14159265358979323846 / 180.0;
+  const auto mat2 = [](double a, double b, double c, double d) {
+    Mat2 m;
+    m << a, b, c, d;
+    return m;
+  };
+  for (const Mat2& F :
+       {mat2(1.2, 0.1, 0.1, 0.9), mat2(0.9, 0.1, 0.1, 1.2), mat2(0.9, -0.1, -0.1, 1.2),
+        mat2(1.2, -0.1, -0.1, 0.9), mat2(1.0, 0.0, 0.0, 1.3), Mat2(1.1 * Mat2::Identity()),
+        mat2(-0.5, 0.0, 0.0, 1.0),
+        Mat2(Eigen::Rotation2Dd(40 * deg).toRotationMatrix() *
+             Eigen::Vector2d(1.3, 0.8).asDiagonal() *
+             Eigen::Rotation2Dd(-110 * deg).toRotationMatrix())}) {
+    const Svd2 svd = signedSvd2(F);
+    EXPECT_LT((svd.U * svd.s.asDiagonal() * svd.V.transpose() - F).norm(), 1e-14) << F;
+    EXPECT_LT((svd.V.transpose() * svd.V - Mat2::Identity()).norm(), 1e-15) << F;
+    EXPECT_NEAR(svd.V.determinant(), 1.0, 1e-15) << F;
+    EXPECT_NEAR(svd.U.determinant(), 1.0, 1e-15) << F;
+    EXPECT_GE(svd.s(0), svd.s(1)) << F;
+    EXPECT_GE(svd.V(0, 0), 0.0) << F;  // phi in (-pi/2, pi/2]
+    // Against Eigen's SVD (magnitudes; the sign goes to the last value when det F < 0).
+    const Eigen::Vector2d reference = Eigen::JacobiSVD<Mat2>(F).singularValues();
+    EXPECT_NEAR(svd.s(0), reference(0), 1e-14) << F;
+    EXPECT_NEAR(std::abs(svd.s(1)), reference(1), 1e-14) << F;
+    EXPECT_EQ(svd.s(1) < 0.0, F.determinant() < 0.0) << F;
+  }
   const Mat32 F32 = randomF(3, 2, 0.4, 2);
   const Svd32 s32 = svd32(F32);
   EXPECT_LT((s32.U * s32.s.asDiagonal() * s32.V.transpose() - F32).norm(), 1e-13);
