@@ -15,11 +15,22 @@
 # 441 nodes, E = 1.2e4 Pa vs the model's 1e4, 0.1 kg, 10 um noise.
 #
 # Tuning of mpc: as multi_point_2d.yaml (horizon 3, discount 0.9, SLSQP, static Jacobian).
+# adaptive: gain 0.4 instead of the plugin's 1. Its loop is e' = (I - gain M J_hat^T Q) e
+# (Q = I here), stable only for gain < 2 / lambda_max and free of overshoot for gain <=
+# 1 / lambda_max, lambda the eigenvalues of J_hat^T J_hat. The probed J_hat of seeds 1-5 has
+# lambda_max = 2.15, 2.15, 2.24, 2.51, 2.40 on this sheet (the out-of-plane motion of the
+# edge contacts carries the nearby markers almost one to one; on the 2D sheet lambda_max =
+# 1.61, where gain 1 is stable). With gain 1 the top mode grows, and seed 4 (lambda_max 2.51)
+# sat in a two-cycle at the action bound from step 45 to step 177; that run's length diluted
+# its 12 probe steps (tracking error 1.9e-4 m each, J_hat still zero) and made the group's
+# spread (measured then: 46-177 steps, tracking_error_mean 7.13..9.75e-5 m, Welch p = 1.5e-3).
+# gain 0.4 ~ 1 / lambda_max: 1 - gain lambda within [-0.004, 0.96] for every measured mode.
 # Measured, seeds 1-5 (plugins/mpc/tests/multi_point_comparison_test.cpp):
 #   mpc       33 steps each, final loss 5.5e-10..1.2e-9, tracking_error_mean 5.02..5.38e-5 m
-#   adaptive  46-177 steps, final loss 5.8e-9..1.5e-8, tracking_error_mean 7.13..9.75e-5 m
-#   Welch: t = -7.45, df = 4.15, p = 1.5e-3 (the paper's p < 1e-3 is not reached: the
-#   adaptive group's spread, seed 4's 177-step run, dominates; mpc is at the noise floor).
+#   adaptive  59-78 steps, final loss 9.1e-9..1.1e-8, tracking_error_mean 7.39..8.51e-5 m
+#   Welch: t = -12.83, df = 4.83, p = 6.4e-5 (< 1e-3, the paper's finding). Without the
+#   first 12 steps (adaptive's probes) in both groups: 4.87e-5 vs 5.90e-5 m, t = -5.75,
+#   df = 7.2: the probe phase is a large part of the difference, not all of it.
 #
 #   softafford run configs/paper/multi_point_3d.yaml --set seed=2
 #   softafford run configs/paper/multi_point_3d.yaml --set seed=2 --set controller.use=adaptive
@@ -77,7 +88,8 @@ controller:
     algorithm: LD_SLSQP
     jacobian: static
   adaptive:
-    plugin: adaptive                                  # defaults: initial_estimate probe, gain 1
+    plugin: adaptive                                  # initial_estimate probe (the default)
+    gain: 0.4                                         # ~ 1 / lambda_max (see the header)
 
 output:
   frames_every: 0

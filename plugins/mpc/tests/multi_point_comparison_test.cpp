@@ -118,24 +118,21 @@ TEST(MultiPointComparison, TwoD) {
                                                       1e-5});
 }
 
-// 3D sheet (surface with bending), kappa in R^12. Measured, seeds 1-5 (about 35 s in all):
+// 3D sheet (surface with bending), kappa in R^12, adaptive with gain 0.4 (~ 1 / lambda_max of
+// its probed J_hat, see multi_point_3d.yaml; with gain 1 seed 4 sat in a two-cycle at the
+// action bound for 130 steps and p was 1.5e-3). Measured, seeds 1-5 (about 40 s in all):
 //   mpc:      33 steps each; final loss 5.5e-10 to 1.16e-9; tracking_error_mean 5.377, 5.163,
 //             5.015, 5.375, 5.295e-5 m (noise floor sqrt(24) * 1e-5 = 4.9e-5 m); max det F
 //             1.0994 to 1.1000.
-//   adaptive: 48, 53, 46, 177, 53 steps (seed 4 creeps along its last 0.1 mm); final loss
-//             5.8e-9 to 1.52e-8; tracking_error_mean 9.716, 8.924, 9.754, 7.126, 9.730e-5 m;
-//             max det F 1.0928 to 1.0996.
-//   Welch: means 5.245e-5 vs 9.050e-5 m, t = -7.45, df = 4.15, p = 1.50e-3.
-// The paper's p < 1e-3 is NOT reached here: the adaptive group's spread (sd 1.13e-5 m, from
-// seed 4's slow run) dominates, and the MPC already sits at the noise floor (horizon 1, 3 and
-// 5 all give p = 1.5e-3; `jacobian: step` does not converge in 1000 steps). Asserted: the
-// measured p with a margin.
+//   adaptive: 66, 78, 59, 70, 78 steps; final loss 9.09e-9 to 1.11e-8; tracking_error_mean
+//             8.377, 7.388, 8.469, 8.506, 7.911e-5 m; max det F 1.0908 to 1.0914.
+//   Welch: means 5.245e-5 vs 8.130e-5 m, t = -12.83, df = 4.83, p = 6.4e-5 (< 1e-3, Fig. 14b).
 TEST(MultiPointComparison, ThreeD) {
   expectMpcTracksBetter("paper/multi_point_3d.yaml", {{26, 42, 4.6e-5, 6.0e-5, 1.095, 1.102},
-                                                      {35, 260, 6.0e-5, 1.1e-4, 1.09, 1.102},
+                                                      {48, 110, 6.6e-5, 9.5e-5, 1.086, 1.096},
                                                       5.245e-5,
-                                                      9.050e-5,
-                                                      2.5e-3});
+                                                      8.130e-5,
+                                                      1e-3});
 }
 
 }  // namespace
