@@ -38,6 +38,10 @@ model:
   poisson_ratio: 0.4
   density: 1000.0
   step: {solver: local_global, iterations: 10, fixed_budget: true}  # the authors' 10 PD iterations
+  # The MPC's static Jacobian by PCG preconditioned with the kept Hessian factor (1-3
+  # iterations) instead of the PD matrix (about 25): 0.14 vs 0.45 ms of a 0.8-1.5 ms control
+  # tick (docs/performance.md), the same Jacobian to the solve's tolerance.
+  jacobian: {preconditioner: hessian}
 
 world:
   plugin: sim_tissue
