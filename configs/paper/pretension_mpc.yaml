@@ -12,10 +12,11 @@
 # steps, not achieved).
 #
 # Measured (seed 1): achieved in 251 steps (jacobian_transpose: 387), true final errors
-# 0.007 mm (distance), 0.035 and 0.040 mm (line), mean control time 1.9 ms. The strain limit
+# 0.007 mm (distance), 0.035 and 0.040 mm (line), mean control time 0.63 ms (1.25 ms with the
+# PD-matrix Jacobian). The strain limit
 # is enforced on the MODEL (its det F stays <= 1.4 by the linearised bound, 1.40 at most); the
 # plant's finer mesh concentrates more strain next to the grasped nodes, and its largest
-# det F reaches 1.774 (without the limit 1.879 in 224 steps; jacobian_transpose 1.874). A
+# det F reaches 1.772 (without the limit 1.879 in 224 steps; jacobian_transpose 1.874). A
 # limit that holds on the plant needs the margin of strain_limit_55_98_mpc.yaml, with which
 # this task stops short (the paper's Fig. 8 finding).
 #

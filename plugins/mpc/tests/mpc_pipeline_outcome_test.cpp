@@ -94,7 +94,7 @@ TEST(MpcPretension, ConvergesWithinATenthOfAMillimetre) {
   EXPECT_LE(steps, 290);
   EXPECT_LT(trueFeatureError(r), 1e-4);  // measured 4.0e-5 m
   ASSERT_EQ(r.world_strain.size(), static_cast<std::size_t>(steps));
-  EXPECT_NEAR(largest(r.world_strain), 1.774, 0.03);  // measured 1.7740
+  EXPECT_NEAR(largest(r.world_strain), 1.772, 0.03);  // measured 1.7722
 }
 
 // Experiment 2 (Fig. 8): with the margin that makes the model's bound hold on the plant, the
