@@ -93,6 +93,23 @@ TEST(CheckModelCli, PretensionAsConfigured) {
   expectStepGapNear(c, 1.09e-5, 0.133);
 }
 
+// configs/paper/pretension_mpc.yaml: the model of pretension_jt.yaml with its Jacobian
+// preconditioned by the kept Hessian factor (the MPC's faster tick). Measured: J vs FD step
+// 1.73e-9, static 7.2e-10, VJP 6.7e-11 (PCG to the same tolerance as with the PD matrix, the
+// factor's few iterations leave a smaller residual); the forward step is the same as
+// pretension_jt's: 1.09e-5 m from the converged one, map derivative 0.133 off.
+TEST(CheckModelCli, PretensionMpcWithTheHessianFactor) {
+  const Checked c = checkModel(std::string(PROJECT_CONFIG_DIR) + "/paper/pretension_mpc.yaml");
+  expectPassedWithConvergedReference(c, 1e-8);
+  if (!c.json.IsMap()) return;
+  EXPECT_EQ(c.json["nodes"].as<int>(), 121);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 1e-8);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["static"]), 5e-9);
+  EXPECT_LT(number(c.json["vjp_rel_error"]), 1e-9);
+  EXPECT_EQ(c.json["modes"]["step"]["jacobian"]["method"].as<std::string>(), "krylov-hessian");
+  expectStepGapNear(c, 1.09e-5, 0.133);
+}
+
 // configs/paper/multi_point_2d.yaml and multi_point_3d.yaml: the model kept for model-based
 // controllers (the adaptive one does not read it); the authors' 121-node grid with contacts
 // 66, 76, as a planar sheet and as a surface in 3D with bending. Measured: 2D J vs FD step
@@ -252,13 +269,14 @@ std::string modelSection(const fs::path& path) {
 
 // Every pipeline under configs/ with a model has a test above asserting its figures, or a
 // `model:` section identical to one that has (the controller pipelines of one scene, e.g.
-// paper/pretension_mpc.yaml, share pretension_jt.yaml's model; the check is of the model).
+// paper/strain_limit_77_118_mpc.yaml, share pretension_jt.yaml's model; the check is of the
+// model).
 TEST(CheckModelCli, EveryShippedPipelineWithAModelIsChecked) {
   const std::set<std::string> checked = {
-      "paper/pretension_jt.yaml",       "paper/multi_point_2d.yaml",
-      "paper/multi_point_3d.yaml",      "paper/surface_bending_mpc.yaml",
-      "liver/liver_retraction_jt.yaml", "hardware/multi_point_bench.yaml",
-      "hardware/pretension_bench.yaml"};
+      "paper/pretension_jt.yaml",        "paper/pretension_mpc.yaml",
+      "paper/multi_point_2d.yaml",       "paper/multi_point_3d.yaml",
+      "paper/surface_bending_mpc.yaml",  "liver/liver_retraction_jt.yaml",
+      "hardware/multi_point_bench.yaml", "hardware/pretension_bench.yaml"};
   std::set<std::string> checked_models;
   for (const std::string& c : checked)
     checked_models.insert(modelSection(fs::path(PROJECT_CONFIG_DIR) / c));
