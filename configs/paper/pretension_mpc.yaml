@@ -12,10 +12,11 @@
 # steps, not achieved).
 #
 # Measured (seed 1): achieved in 251 steps (jacobian_transpose: 387), true final errors
-# 0.007 mm (distance), 0.035 and 0.040 mm (line), mean control time 1.9 ms. The strain limit
+# 0.007 mm (distance), 0.035 and 0.040 mm (line), mean control time 0.63 ms (1.25 ms with the
+# PD-matrix Jacobian). The strain limit
 # is enforced on the MODEL (its det F stays <= 1.4 by the linearised bound, 1.40 at most); the
 # plant's finer mesh concentrates more strain next to the grasped nodes, and its largest
-# det F reaches 1.774 (without the limit 1.879 in 224 steps; jacobian_transpose 1.874). A
+# det F reaches 1.772 (without the limit 1.879 in 224 steps; jacobian_transpose 1.874). A
 # limit that holds on the plant needs the margin of strain_limit_55_98_mpc.yaml, with which
 # this task stops short (the paper's Fig. 8 finding).
 #
@@ -38,6 +39,10 @@ model:
   poisson_ratio: 0.4
   density: 1000.0
   step: {solver: local_global, iterations: 10, fixed_budget: true}  # the authors' 10 PD iterations
+  # The MPC's static Jacobian by PCG preconditioned with the kept Hessian factor (1-3
+  # iterations) instead of the PD matrix (about 25): 0.14 vs 0.45 ms of a 0.8-1.5 ms control
+  # tick (docs/performance.md), the same Jacobian to the solve's tolerance.
+  jacobian: {preconditioner: hessian}
 
 world:
   plugin: sim_tissue
