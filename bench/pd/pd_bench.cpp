@@ -13,6 +13,7 @@
 #include <string>
 
 #include "batched_eigen3.hpp"
+#include "cholmod_factor.hpp"
 #include "pd_model.hpp"
 #include "softafford/mesh_io.hpp"
 
@@ -184,6 +185,26 @@ void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads, S
   setElementSimdPath(default_simd);
 }
 
+// One solve with the exact Hessian's factor for the Jacobian's d * l right-hand sides, by
+// CHOLMOD (path Off) or by triangular_solve.hpp on a SIMD path.
+void hessianSolveBench(benchmark::State& state, const BenchCase& c, SimdPath path) {
+  Fixture& f = fixture(c, 1);
+  const int d = c.mesh.dimension, n = c.mesh.nodeCount();
+  Eigen::MatrixXd X(n, d), Z;
+  const Vector& q = f.q0;
+  for (int i = 0; i < n; ++i) X.row(i) = q.segment(d * i, d).transpose();
+  const PdHessian& h = f.model->system().assembleHessian(SystemMode::Step, X);
+  CholmodFactor factor;
+  if (!factor.factorizeSymmetric(h.H, false)) {
+    state.SkipWithError(factor.error().c_str());
+    return;
+  }
+  CholmodFactor::Workspace workspace;
+  for (auto _ : state) factor.solve(h.B, Z, &workspace, path);
+  state.counters["columns"] = static_cast<double>(h.B.cols());
+  state.counters["factor_nonzeros"] = factor.factorNonzeros();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -206,16 +227,30 @@ int main(int argc, char** argv) {
           ->Unit(benchmark::kMillisecond);
       // The element kernels' SIMD path: the best this CPU has, and (suffix /simd:NAME) each
       // other one, the scalar element-by-element kernels (simd:off) included, in the same run.
-      benchmark::RegisterBenchmark(("trajectory_step_plus_jacobian/" + suffix).c_str(),
-                                   trajectoryBench, c, threads, bestSimdPath())
-          ->Unit(benchmark::kMillisecond);
+      // A cycle refactorises every ~10 cycles and the first one starts cold, so a mean needs
+      // several tens of cycles: on the big meshes (>= 100 ms per cycle) that is more than the
+      // usual --benchmark_min_time, which these benchmarks therefore override (6 s of CPU).
+      const double trajectory_min_time = c.mesh.nodeCount() > 3000 ? 6.0 : 0.0;
+      auto* best = benchmark::RegisterBenchmark(("trajectory_step_plus_jacobian/" + suffix).c_str(),
+                                                trajectoryBench, c, threads, bestSimdPath());
+      best->Unit(benchmark::kMillisecond);
+      if (trajectory_min_time > 0.0) best->MinTime(trajectory_min_time);
       for (SimdPath simd : {SimdPath::Off, SimdPath::Generic, SimdPath::Avx2, SimdPath::Avx512})
-        if (simd != bestSimdPath() && simdPathAvailable(simd))
-          benchmark::RegisterBenchmark(
+        if (simd != bestSimdPath() && simdPathAvailable(simd)) {
+          auto* other = benchmark::RegisterBenchmark(
               ("trajectory_step_plus_jacobian/" + suffix + "/simd:" + simdPathName(simd)).c_str(),
-              trajectoryBench, c, threads, simd)
-              ->Unit(benchmark::kMillisecond);
+              trajectoryBench, c, threads, simd);
+          other->Unit(benchmark::kMillisecond);
+          if (trajectory_min_time > 0.0) other->MinTime(trajectory_min_time);
+        }
     }
+  for (const BenchCase& c : all)
+    for (SimdPath simd : {SimdPath::Off, SimdPath::Generic, SimdPath::Avx2, SimdPath::Avx512})
+      if (simdPathAvailable(simd))
+        benchmark::RegisterBenchmark(
+            ("hessian_solve/" + c.name + "/simd:" + simdPathName(simd)).c_str(), hessianSolveBench,
+            c, simd)
+            ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -1,6 +1,7 @@
 #include "cholmod_factor.hpp"
 
 #include "softafford/serial_linear_algebra.hpp"
+#include "triangular_solve.hpp"
 
 #include <cstring>
 #include <stdexcept>
@@ -136,6 +137,11 @@ bool CholmodFactor::factorizeView(cholmod_sparse& view, bool reuse_analysis) {
 
 void CholmodFactor::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
                           Workspace* workspace) const {
+  solve(B, X, workspace, elementSimdPath());
+}
+
+void CholmodFactor::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, Workspace* workspace,
+                          SimdPath path) const {
   if (B.rows() != rows_) throw std::logic_error("CholmodFactor::solve: size mismatch");
   X.resize(B.rows(), B.cols());
   if (rows_ == 0 || B.cols() == 0) return;
@@ -143,6 +149,27 @@ void CholmodFactor::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
   if (!workspace) {
     if (!shared_workspace_) shared_workspace_ = std::make_unique<Workspace>();
     workspace = shared_workspace_.get();
+  }
+  if (path != SimdPath::Off && factor_->is_ll && factor_->xtype == CHOLMOD_REAL &&
+      factor_->itype == CHOLMOD_INT) {
+    CholeskyView view;
+    view.n = rows_;
+    view.perm = static_cast<const int*>(factor_->Perm);
+    view.x = static_cast<const double*>(factor_->x);
+    if (factor_->is_super) {
+      view.supernodes = static_cast<int>(factor_->nsuper);
+      view.super = static_cast<const int*>(factor_->super);
+      view.pi = static_cast<const int*>(factor_->pi);
+      view.px = static_cast<const int*>(factor_->px);
+      view.s = static_cast<const int*>(factor_->s);
+    } else {
+      view.p = static_cast<const int*>(factor_->p);
+      view.i = static_cast<const int*>(factor_->i);
+      view.nz = static_cast<const int*>(factor_->nz);
+    }
+    choleskySolve(path, view, static_cast<int>(B.cols()), B.data(), static_cast<int>(B.rows()),
+                  X.data(), static_cast<int>(X.rows()), workspace->rows_);
+    return;
   }
   const SerialLinearAlgebra serial;
   cholmod_dense b;

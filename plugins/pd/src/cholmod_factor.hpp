@@ -10,6 +10,9 @@
 #include <Eigen/SparseCore>
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "simd_path.hpp"
 
 namespace softafford::pd {
 
@@ -29,6 +32,7 @@ class CholmodFactor {
     cholmod_dense* X_ = nullptr;
     cholmod_dense* Y_ = nullptr;
     cholmod_dense* E_ = nullptr;
+    std::vector<double> rows_;  ///< the right-hand sides row-major (triangular_solve.hpp)
   };
 
   CholmodFactor();
@@ -47,6 +51,9 @@ class CholmodFactor {
   /// Frees the factor (valid() is then false).
   void clear() { release(); }
   bool valid() const { return factor_ != nullptr && numeric_; }
+  /// True if the factor is supernodal (CHOLMOD chose it: dense enough for BLAS-3), false if
+  /// simplicial or absent.
+  bool supernodal() const { return valid() && factor_->is_super; }
   int rows() const { return rows_; }
   /// Entries of the factor L and floating-point operations of its last numeric
   /// factorisation (CHOLMOD's counts; 0 before the first).
@@ -55,8 +62,12 @@ class CholmodFactor {
   const std::string& error() const { return error_; }
 
   /// X = A^{-1} B for a dense B (rows() x m). `workspace` may be null (a shared one is used:
-  /// then not thread-safe).
+  /// then not thread-safe). Uses the triangular solves of triangular_solve.hpp on the
+  /// elementSimdPath(), or CHOLMOD's own solve (dtrsm/dgemm per supernode) if that is Off.
   void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, Workspace* workspace = nullptr) const;
+  /// The same on the given path (Off: CHOLMOD's solve). For tests and benchmarks.
+  void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, Workspace* workspace,
+             SimdPath path) const;
 
  private:
   void release();
