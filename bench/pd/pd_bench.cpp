@@ -187,7 +187,7 @@ void trajectoryBench(benchmark::State& state, const BenchCase& c, int threads, S
 
 // One solve with the exact Hessian's factor for the Jacobian's d * l right-hand sides, by
 // CHOLMOD (path Off) or by triangular_solve.hpp on a SIMD path.
-void hessianSolveBench(benchmark::State& state, const BenchCase& c, SimdPath path) {
+void hessianSolveBench(benchmark::State& state, const BenchCase& c, SimdPath path, bool single) {
   Fixture& f = fixture(c, 1);
   const int d = c.mesh.dimension, n = c.mesh.nodeCount();
   Eigen::MatrixXd X(n, d), Z;
@@ -195,6 +195,7 @@ void hessianSolveBench(benchmark::State& state, const BenchCase& c, SimdPath pat
   for (int i = 0; i < n; ++i) X.row(i) = q.segment(d * i, d).transpose();
   const PdHessian& h = f.model->system().assembleHessian(SystemMode::Step, X);
   CholmodFactor factor;
+  factor.setSinglePrecisionSolves(single);
   if (!factor.factorizeSymmetric(h.H, false)) {
     state.SkipWithError(factor.error().c_str());
     return;
@@ -246,11 +247,13 @@ int main(int argc, char** argv) {
     }
   for (const BenchCase& c : all)
     for (SimdPath simd : {SimdPath::Off, SimdPath::Generic, SimdPath::Avx2, SimdPath::Avx512})
-      if (simdPathAvailable(simd))
-        benchmark::RegisterBenchmark(
-            ("hessian_solve/" + c.name + "/simd:" + simdPathName(simd)).c_str(), hessianSolveBench,
-            c, simd)
-            ->Unit(benchmark::kMillisecond);
+      for (bool single : {false, true})
+        if (simdPathAvailable(simd) && !(single && simd == SimdPath::Off))
+          benchmark::RegisterBenchmark(("hessian_solve/" + c.name + "/simd:" + simdPathName(simd) +
+                                        (single ? "/single" : ""))
+                                           .c_str(),
+                                       hessianSolveBench, c, simd, single)
+              ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

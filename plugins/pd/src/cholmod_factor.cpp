@@ -132,7 +132,22 @@ bool CholmodFactor::factorizeView(cholmod_sparse& view, bool reuse_analysis) {
   numeric_ = true;
   factor_nonzeros_ = common_.lnz;
   factor_flops_ = common_.fl;
+  makeSingleCopy();
   return true;
+}
+
+void CholmodFactor::setSinglePrecisionSolves(bool on) {
+  if (on == single_precision_ && (!on || !single_.empty())) return;
+  single_precision_ = on;
+  makeSingleCopy();
+}
+
+void CholmodFactor::makeSingleCopy() {
+  single_.clear();
+  if (!single_precision_ || !valid() || factor_->xtype != CHOLMOD_REAL) return;
+  const size_t count = factor_->is_super ? factor_->xsize : factor_->nzmax;
+  const double* x = static_cast<const double*>(factor_->x);
+  single_.assign(x, x + count);
 }
 
 void CholmodFactor::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
@@ -156,6 +171,7 @@ void CholmodFactor::solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, Workspac
     view.n = rows_;
     view.perm = static_cast<const int*>(factor_->Perm);
     view.x = static_cast<const double*>(factor_->x);
+    if (single_precision_ && !single_.empty()) view.x_single = single_.data();
     if (factor_->is_super) {
       view.supernodes = static_cast<int>(factor_->nsuper);
       view.super = static_cast<const int*>(factor_->super);

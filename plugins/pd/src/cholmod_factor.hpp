@@ -65,6 +65,11 @@ class CholmodFactor {
   /// then not thread-safe). Uses the triangular solves of triangular_solve.hpp on the
   /// elementSimdPath(), or CHOLMOD's own solve (dtrsm/dgemm per supernode) if that is Off.
   void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, Workspace* workspace = nullptr) const;
+  /// With `on`, the solves (not on path Off) read a single-precision copy of L, made after
+  /// each factorisation: half the memory traffic, a preconditioner accurate to ~1e-7
+  /// relative (the right-hand sides and the arithmetic stay double). Off by default.
+  void setSinglePrecisionSolves(bool on);
+  bool singlePrecisionSolves() const { return single_precision_; }
   /// The same on the given path (Off: CHOLMOD's solve). For tests and benchmarks.
   void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, Workspace* workspace,
              SimdPath path) const;
@@ -78,6 +83,9 @@ class CholmodFactor {
   int rows_ = 0;
   double factor_nonzeros_ = 0.0, factor_flops_ = 0.0;
   bool numeric_ = false;  ///< the numeric factorisation succeeded
+  bool single_precision_ = false;
+  std::vector<float> single_;  ///< L's values in single precision (setSinglePrecisionSolves)
+  void makeSingleCopy();
   std::string error_;
 };
 

@@ -1,8 +1,24 @@
 #include "hessian_preconditioner.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace softafford::pd {
+
+namespace {
+std::atomic<double>& singleMinimum() {
+  static std::atomic<double> entries{1048576.0};
+  return entries;
+}
+}  // namespace
+
+void HessianPreconditioner::setSinglePrecisionMinimum(double factor_entries) {
+  singleMinimum().store(factor_entries);
+}
+
+double HessianPreconditioner::singlePrecisionMinimum() {
+  return singleMinimum().load();
+}
 
 bool HessianPreconditioner::prepare(const Eigen::SparseMatrix<double, Eigen::RowMajor>& H) {
   if (!stale_ && factor_.valid() && factor_.rows() == H.rows()) {
@@ -19,6 +35,7 @@ bool HessianPreconditioner::prepare(const Eigen::SparseMatrix<double, Eigen::Row
 
 bool HessianPreconditioner::refresh(const Eigen::SparseMatrix<double, Eigen::RowMajor>& H) {
   const bool ok = factor_.factorizeSymmetric(H, analysed_);
+  if (ok) factor_.setSinglePrecisionSolves(factor_.factorNonzeros() >= singlePrecisionMinimum());
   analysed_ = true;
   ++factorizations_;
   stale_ = !ok;

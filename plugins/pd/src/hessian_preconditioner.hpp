@@ -20,6 +20,15 @@ namespace softafford::pd {
 
 class HessianPreconditioner {
  public:
+  /// Factors with at least this many entries in L are applied in single precision
+  /// (CholmodFactor::setSinglePrecisionSolves: L's values rounded to float, everything else
+  /// double; PCG still enforces the tolerance in double). Such factors no longer fit the
+  /// caches, and the solves are bound by reading L: tets 2197 (1.43 M entries) solve 27 %
+  /// faster, tets 1000 (0.48 M) only 5 %, while a fresh factor then needs 2 PCG iterations
+  /// instead of 1 (docs/performance.md). Default 2^20 (8 MB of doubles). Process-wide; tests
+  /// lower it to cover the single-precision path on small meshes.
+  static void setSinglePrecisionMinimum(double factor_entries);
+  static double singlePrecisionMinimum();
   /// Ensures a factor for the next solve with Hessian H (d n_f square, symmetric): keeps the
   /// current one unless it is missing or marked stale, else factorises H. Returns false (see
   /// error()) if H is not positive definite; the caller then uses the PD-matrix preconditioner.

@@ -77,19 +77,30 @@ inline __attribute__((always_inline)) void subtractFrom(double* p, const Row<W, 
   store(p, y);
 }
 
+template <class T>
+inline const T* valuesOf(const CholeskyView& L);
+template <>
+inline const double* valuesOf<double>(const CholeskyView& L) {
+  return L.x;
+}
+template <>
+inline const float* valuesOf<float>(const CholeskyView& L) {
+  return L.x_single;
+}
+
 // L y = y, supernode by supernode: the diagonal block by substitution, then the rows below it
 // updated four at a time (four independent accumulators).
-template <int W, int N>
+template <int W, int N, class T>
 inline __attribute__((always_inline)) void superForward(const CholeskyView& L, double* Y) {
   using R = Row<W, N>;
   for (int k = 0; k < L.supernodes; ++k) {
     const int k1 = L.super[k], nscol = L.super[k + 1] - k1;
     const int* rows = L.s + L.pi[k];
     const int nsrow = L.pi[k + 1] - L.pi[k];
-    const double* Lx = L.x + L.px[k];
+    const T* Lx = valuesOf<T>(L) + L.px[k];
     double* Yk = Y + static_cast<size_t>(k1) * W;
     for (int j = 0; j < nscol; ++j) {
-      const double* col = Lx + static_cast<size_t>(j) * nsrow;
+      const T* col = Lx + static_cast<size_t>(j) * nsrow;
       R yj = load<W, N>(Yk + j * W);
       divide(yj, col[j]);
       store(Yk + j * W, yj);
@@ -102,7 +113,7 @@ inline __attribute__((always_inline)) void superForward(const CholeskyView& L, d
     int i = nscol;
     for (; i + 4 <= nsrow; i += 4) {
       R a0 = zero<W, N>(), a1 = zero<W, N>(), a2 = zero<W, N>(), a3 = zero<W, N>();
-      const double* col = Lx + i;
+      const T* col = Lx + i;
       for (int j = 0; j < nscol; ++j, col += nsrow) {
         const R yj = load<W, N>(Yk + j * W);
         madd(a0, col[0], yj);
@@ -126,22 +137,22 @@ inline __attribute__((always_inline)) void superForward(const CholeskyView& L, d
 
 // L^T x = y, supernodes in reverse: the rows below the diagonal block first (four columns at
 // a time), then the diagonal block by back substitution.
-template <int W, int N>
+template <int W, int N, class T>
 inline __attribute__((always_inline)) void superBackward(const CholeskyView& L, double* Y) {
   using R = Row<W, N>;
   for (int k = L.supernodes - 1; k >= 0; --k) {
     const int k1 = L.super[k], nscol = L.super[k + 1] - k1;
     const int* rows = L.s + L.pi[k];
     const int nsrow = L.pi[k + 1] - L.pi[k];
-    const double* Lx = L.x + L.px[k];
+    const T* Lx = valuesOf<T>(L) + L.px[k];
     double* Yk = Y + static_cast<size_t>(k1) * W;
     int j = 0;
     for (; j + 4 <= nscol; j += 4) {
       R a0 = zero<W, N>(), a1 = zero<W, N>(), a2 = zero<W, N>(), a3 = zero<W, N>();
-      const double* c0 = Lx + static_cast<size_t>(j) * nsrow;
-      const double* c1 = c0 + nsrow;
-      const double* c2 = c1 + nsrow;
-      const double* c3 = c2 + nsrow;
+      const T* c0 = Lx + static_cast<size_t>(j) * nsrow;
+      const T* c1 = c0 + nsrow;
+      const T* c2 = c1 + nsrow;
+      const T* c3 = c2 + nsrow;
       for (int i = nscol; i < nsrow; ++i) {
         const R y = load<W, N>(Y + static_cast<size_t>(rows[i]) * W);
         madd(a0, c0[i], y);
@@ -157,13 +168,13 @@ inline __attribute__((always_inline)) void superBackward(const CholeskyView& L, 
     }
     for (; j < nscol; ++j) {
       R a = zero<W, N>();
-      const double* col = Lx + static_cast<size_t>(j) * nsrow;
+      const T* col = Lx + static_cast<size_t>(j) * nsrow;
       for (int i = nscol; i < nsrow; ++i)
         madd(a, col[i], load<W, N>(Y + static_cast<size_t>(rows[i]) * W));
       subtractFrom(Yk + j * W, a);
     }
     for (int jj = nscol - 1; jj >= 0; --jj) {
-      const double* col = Lx + static_cast<size_t>(jj) * nsrow;
+      const T* col = Lx + static_cast<size_t>(jj) * nsrow;
       R yj = load<W, N>(Yk + jj * W);
       for (int i = jj + 1; i < nscol; ++i) msub(yj, col[i], load<W, N>(Yk + i * W));
       divide(yj, col[jj]);
@@ -173,11 +184,11 @@ inline __attribute__((always_inline)) void superBackward(const CholeskyView& L, 
 }
 
 // The same for a simplicial factor: one column at a time (the backward sums in two halves).
-template <int W, int N>
+template <int W, int N, class T>
 inline __attribute__((always_inline)) void simplicialForward(const CholeskyView& L, double* Y) {
   using R = Row<W, N>;
   for (int j = 0; j < L.n; ++j) {
-    const double* col = L.x + L.p[j];
+    const T* col = valuesOf<T>(L) + L.p[j];
     const int* rows = L.i + L.p[j];
     const int count = L.nz[j];
     R yj = load<W, N>(Y + static_cast<size_t>(j) * W);
@@ -192,11 +203,11 @@ inline __attribute__((always_inline)) void simplicialForward(const CholeskyView&
   }
 }
 
-template <int W, int N>
+template <int W, int N, class T>
 inline __attribute__((always_inline)) void simplicialBackward(const CholeskyView& L, double* Y) {
   using R = Row<W, N>;
   for (int j = L.n - 1; j >= 0; --j) {
-    const double* col = L.x + L.p[j];
+    const T* col = valuesOf<T>(L) + L.p[j];
     const int* rows = L.i + L.p[j];
     const int count = L.nz[j];
     R a0 = zero<W, N>(), a1 = zero<W, N>();
@@ -216,7 +227,7 @@ inline __attribute__((always_inline)) void simplicialBackward(const CholeskyView
 }
 
 // Columns [0, count) of B (count <= W) through P, L^{-1}, L^{-T}, P^T into X; Y is n x W.
-template <int W, int N>
+template <int W, int N, class T>
 inline __attribute__((always_inline)) void solveChunk(const CholeskyView& L, int count,
                                                       const double* B, int ldb, double* X, int ldx,
                                                       double* Y) {
@@ -228,11 +239,11 @@ inline __attribute__((always_inline)) void solveChunk(const CholeskyView& L, int
     for (int c = count; c < W; ++c) y[c] = 0.0;
   }
   if (L.supernodes > 0) {
-    superForward<W, N>(L, Y);
-    superBackward<W, N>(L, Y);
+    superForward<W, N, T>(L, Y);
+    superBackward<W, N, T>(L, Y);
   } else {
-    simplicialForward<W, N>(L, Y);
-    simplicialBackward<W, N>(L, Y);
+    simplicialForward<W, N, T>(L, Y);
+    simplicialBackward<W, N, T>(L, Y);
   }
   for (int k = 0; k < n; ++k) {
     const int r = L.perm ? L.perm[k] : k;
@@ -241,41 +252,45 @@ inline __attribute__((always_inline)) void solveChunk(const CholeskyView& L, int
   }
 }
 
+// AVX-512 vectors of up to 8 doubles (a row of 4 is one AVX2-width vector).
+template <int W>
+constexpr int kAvx512Native = W < 8 ? W : 8;
+
 using ChunkFn = void (*)(const CholeskyView&, int, const double*, int, double*, int, double*);
 
-template <int W>
+template <int W, class T>
 void chunkGeneric(const CholeskyView& L, int count, const double* B, int ldb, double* X, int ldx,
                   double* Y) {
-  solveChunk<W, 2>(L, count, B, ldb, X, ldx, Y);
+  solveChunk<W, 2, T>(L, count, B, ldb, X, ldx, Y);
 }
 
 #if SOFTAFFORD_PD_X86_DISPATCH
-template <int W>
+template <int W, class T>
 __attribute__((target("avx2,fma"))) void chunkAvx2(const CholeskyView& L, int count,
                                                    const double* B, int ldb, double* X, int ldx,
                                                    double* Y) {
-  solveChunk<W, 4>(L, count, B, ldb, X, ldx, Y);
+  solveChunk<W, 4, T>(L, count, B, ldb, X, ldx, Y);
 }
-template <int W>
+template <int W, class T>
 __attribute__((target("avx512f,fma"))) void chunkAvx512(const CholeskyView& L, int count,
                                                         const double* B, int ldb, double* X,
                                                         int ldx, double* Y) {
-  solveChunk < W, W<8 ? W : 8>(L, count, B, ldb, X, ldx, Y);
+  solveChunk<W, kAvx512Native<W>, T>(L, count, B, ldb, X, ldx, Y);
 }
 #endif
 
-template <int W>
+template <int W, class T>
 ChunkFn chunkFor(SimdPath path) {
   switch (path) {
 #if SOFTAFFORD_PD_X86_DISPATCH
     case SimdPath::Avx512:
-      return chunkAvx512<W>;
+      return chunkAvx512<W, T>;
     case SimdPath::Avx2:
       // Every AVX2 CPU has FMA; should one not, the baseline build is used.
-      return __builtin_cpu_supports("fma") ? chunkAvx2<W> : chunkGeneric<W>;
+      return __builtin_cpu_supports("fma") ? chunkAvx2<W, T> : chunkGeneric<W, T>;
 #endif
     case SimdPath::Generic:
-      return chunkGeneric<W>;
+      return chunkGeneric<W, T>;
     default:
       throw std::invalid_argument(std::string("choleskySolve: path ") + simdPathName(path) +
                                   " cannot run it");
@@ -294,9 +309,12 @@ void choleskySolve(SimdPath path, const CholeskyView& L, int columns, const doub
     const int remaining = columns - first;
     const int width = remaining <= 4 ? 4 : remaining <= 8 ? 8 : 16;
     const int count = std::min(remaining, width);
-    const ChunkFn fn = width == 4   ? chunkFor<4>(path)
-                       : width == 8 ? chunkFor<8>(path)
-                                    : chunkFor<16>(path);
+    const ChunkFn fn = L.x_single ? (width == 4   ? chunkFor<4, float>(path)
+                                     : width == 8 ? chunkFor<8, float>(path)
+                                                  : chunkFor<16, float>(path))
+                                  : (width == 4   ? chunkFor<4, double>(path)
+                                     : width == 8 ? chunkFor<8, double>(path)
+                                                  : chunkFor<16, double>(path));
     fn(L, count, B + static_cast<size_t>(first) * ldb, ldb, X + static_cast<size_t>(first) * ldx,
        ldx, work.data());
     first += count;

@@ -25,6 +25,9 @@ struct CholeskyView {
   int n = 0;
   const int* perm = nullptr;  ///< row k of P A is row perm[k] of A (null: identity)
   const double* x = nullptr;  ///< the values of L
+  /// If not null: the values of L rounded to single precision, read instead of x (half the
+  /// memory traffic; the right-hand sides and all arithmetic stay in double).
+  const float* x_single = nullptr;
   // Supernodal (supernodes > 0): CHOLMOD's super, pi, px, s.
   int supernodes = 0;
   const int* super = nullptr;

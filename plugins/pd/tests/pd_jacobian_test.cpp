@@ -204,6 +204,44 @@ TEST_P(PdJacobian, HessianPreconditionerMatchesFiniteDifferences) {
   EXPECT_LE(static_error, 1e-5);
 }
 
+// The Hessian factor applied in single precision (as for factors of >= 2^20 entries, here
+// forced on every mesh): the same finite-difference bound, and the Jacobian of the
+// double-precision factor to the PCG tolerance; a fresh factor then needs 2 iterations.
+TEST_P(PdJacobian, SinglePrecisionHessianFactorMatchesFiniteDifferences) {
+  const double saved = HessianPreconditioner::singlePrecisionMinimum();
+  struct Restore {
+    double entries;
+    ~Restore() { HessianPreconditioner::setSinglePrecisionMinimum(entries); }
+  } restore{saved};
+  const Case c = make();
+  Matrix J_double, J_single;
+  double step_error = 0.0;
+  SolveReport r_double, r_single;
+  for (const bool single : {false, true}) {
+    HessianPreconditioner::setSinglePrecisionMinimum(single ? 0.0 : 1e300);
+    auto model = build(c);
+    model->mutableSettings().jacobian.preconditioner = SensitivityPreconditioner::Hessian;
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE(model->step(c.large_action / 3.0).converged);
+    (single ? r_single : r_double) =
+        model->jacobian(JacobianMode::Step, single ? J_single : J_double);
+    if (single) {
+      const Vector q0 = model->positions(), v0 = model->velocities();
+      step_error = stepError(*model, q0, v0, c.small_action);
+    }
+  }
+  ASSERT_TRUE(r_single.converged) << r_single.message;
+  EXPECT_EQ(r_single.method, "krylov-hessian");
+  const double difference = maxRelativeColumnError(J_single, J_double);
+  std::printf(
+      "[%s] single-precision factor: %d PCG iterations (double: %d), step %.3e, "
+      "vs double %.3e\n",
+      c.name, r_single.iterations, r_double.iterations, step_error, difference);
+  EXPECT_LE(r_single.iterations, 3);
+  EXPECT_GE(r_single.iterations, 2);  // negative control: the float factor is not exact
+  EXPECT_LE(step_error, 1e-5);        // measured 1.4e-10 to 5.5e-10, as with the double factor
+  EXPECT_LE(difference, 1e-10);       // measured 2.8e-15 to 6.4e-14
+}
+
 TEST_P(PdJacobian, AnOldHessianFactorIsRenewedWhenItStopsHelping) {
   const Case c = make();
   auto lagged = build(c), reference = build(c);
