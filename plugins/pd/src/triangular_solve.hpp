@@ -2,16 +2,17 @@
 // for several right-hand sides at once, without BLAS.
 //
 // CHOLMOD's own solve calls dtrsm and dgemm once per supernode per triangle. With the few
-// right-hand sides of a sensitivity solve (d * contacts columns) and the small supernodes of
-// a tet Hessian (a few thousand, most 3-30 columns wide), those calls spend more time in the
-// BLAS's packing copies and call overhead than in arithmetic. Here the right-hand sides are
+// right-hand sides of a sensitivity solve (d * contacts columns) and the many small
+// supernodes of a tet Hessian, those calls spend much of their time in the BLAS's packing
+// copies and call overhead (perf: docs/performance.md). Here the right-hand sides are
 // held row-major (the W values of one row side by side, W = 4, 8 or 16: one or two SIMD
 // registers), so every entry of L costs one vector multiply-add, and the blocks of a supernode
 // are swept with several independent accumulators.
 //
 // Plain arrays only cross this interface: the file is compiled for the baseline instruction
 // set and with target("avx2") / target("avx512f"), chosen at run time (simd_path.hpp). Every
-// path computes X to rounding against CHOLMOD's solve (tested to 1e-12 in pd_simd_test).
+// path computes X to rounding against CHOLMOD's solve (tested to 1e-12 in
+// pd_triangular_solve_test), unless L is read in single precision (x_single).
 #pragma once
 
 #include <vector>

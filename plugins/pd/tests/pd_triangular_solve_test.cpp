@@ -3,6 +3,7 @@
 // right-hand sides (every chunk width and a partial chunk), on every SIMD path of this CPU.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "cholmod_factor.hpp"
@@ -65,6 +66,30 @@ TEST(PdTriangularSolve, SupernodalTetFactorEqualsCholmodsSolve) {
 
 TEST(PdTriangularSolve, SimplicialTriangleFactorEqualsCholmodsSolve) {
   expectAllPathsEqualCholmod(deformedHessian(makeRectangle(0.1, 0.1, 0.01)), false);
+}
+
+// L read in single precision: close to the double solve (to float rounding amplified by the
+// conditioning), on every path, but not equal (the copy is really used).
+TEST(PdTriangularSolve, SinglePrecisionFactorSolvesCloseToTheDoubleOne) {
+  const Eigen::SparseMatrix<double, Eigen::RowMajor> H =
+      deformedHessian(makeBox(0.08, 0.08, 0.08, 0.01));
+  CholmodFactor factor;
+  ASSERT_TRUE(factor.factorizeSymmetric(H, false));
+  Eigen::MatrixXd B = Eigen::MatrixXd::Random(H.rows(), 6), reference, X;
+  factor.solve(B, reference, nullptr, SimdPath::Off);
+  factor.setSinglePrecisionSolves(true);
+  for (SimdPath path : {SimdPath::Generic, SimdPath::Avx2, SimdPath::Avx512}) {
+    if (!simdPathAvailable(path)) continue;
+    factor.solve(B, X, nullptr, path);
+    const double difference =
+        (X - reference).cwiseAbs().maxCoeff() / reference.cwiseAbs().maxCoeff();
+    std::printf("%s: single vs double %.3e\n", simdPathName(path), difference);
+    EXPECT_LE(difference, 1e-6) << simdPathName(path);  // measured 7.0e-8 on every path
+    EXPECT_GE(difference, 1e-12) << simdPathName(path);
+  }
+  // CHOLMOD's own solve (path Off) ignores the copy
+  factor.solve(B, X, nullptr, SimdPath::Off);
+  EXPECT_EQ((X - reference).cwiseAbs().maxCoeff(), 0.0);
 }
 
 // Negative control: the solve is of the factored matrix, not of a neighbouring one (a solve
