@@ -14,7 +14,7 @@ foreach(src ${affordance_tests})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src} ${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime)
-  target_link_libraries(${name} PRIVATE softafford_core GTest::gtest_main yaml-cpp)
+  target_link_libraries(${name} PRIVATE softafford_core softafford_test_support GTest::gtest_main yaml-cpp)
   target_compile_definitions(${name} PRIVATE ${affordance_test_defs})
   add_dependencies(${name} softafford softafford_plugin_test_affordance softafford_plugin_pd
                    softafford_plugin_minkowski

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "cli_runner.hpp"
+#include "png_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -78,21 +79,6 @@ std::map<std::string, RankingRow> readRanking(const std::string& path) {
     rows[contacts] = {std::stoi(rank), std::stod(affordance), std::stod(area)};
   }
   return rows;
-}
-
-::testing::AssertionResult isPng(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return ::testing::AssertionFailure() << path << " missing";
-  const std::string bytes = test::readFile(path);
-  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) != 0)
-    return ::testing::AssertionFailure() << path << " has no PNG signature";
-  if (bytes.size() <= 1024)
-    return ::testing::AssertionFailure() << path << " is only " << bytes.size() << " bytes";
-  return ::testing::AssertionSuccess();
-}
-
-bool haveMatplotlib() {
-  return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
 }
 
 class ManipulabilitySetsFile : public testing::Test {
@@ -195,11 +181,11 @@ TEST_F(ManipulabilitySetsFile, PolygonsAgreeWithTheirAreasAndSupports) {
 }
 
 TEST_F(ManipulabilitySetsFile, PlotDrawsThemIntoAPng) {
-  if (!haveMatplotlib()) GTEST_SKIP() << "skipped: /usr/bin/python3 has no matplotlib";
+  if (!test::haveMatplotlib()) GTEST_SKIP() << "skipped: /usr/bin/python3 has no matplotlib";
   const std::string out = test::freshDir("sets-plot");
   const test::CliResult r = test::runCli({"plot", dir_, "--out", out});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(isPng(out + "/manipulability_sets.png")) << r.out;
+  EXPECT_TRUE(test::isPng(out + "/manipulability_sets.png")) << r.out;
   EXPECT_FALSE(fs::exists(out + "/loss.png"));
 }
 

@@ -11,7 +11,7 @@ foreach(name compare_cli_test plot_cli_test)
   add_executable(${name} ${name}.cpp run_directories.cpp
                  "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
   target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
-  target_link_libraries(${name} PRIVATE GTest::gtest_main yaml-cpp)
+  target_link_libraries(${name} PRIVATE softafford_test_support GTest::gtest_main yaml-cpp)
   target_compile_definitions(${name} PRIVATE SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
                              PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
   add_dependencies(${name} softafford)

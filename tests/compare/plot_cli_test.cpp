@@ -6,28 +6,13 @@
 #include <filesystem>
 
 #include "cli_runner.hpp"
+#include "png_file.hpp"
 #include "run_directories.hpp"
 
 namespace fs = std::filesystem;
 
 namespace softafford::test {
 namespace {
-
-/// A PNG file: the 8-byte signature and more than 1 kB (an empty figure is ~10 kB).
-::testing::AssertionResult isPng(const std::string& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return ::testing::AssertionFailure() << path << " missing";
-  const std::string bytes = readFile(path);
-  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n", 8) != 0)
-    return ::testing::AssertionFailure() << path << " has no PNG signature";
-  if (bytes.size() <= 1024)
-    return ::testing::AssertionFailure() << path << " is only " << bytes.size() << " bytes";
-  return ::testing::AssertionSuccess();
-}
-
-bool haveMatplotlib() {
-  return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
-}
 
 TEST(Plot, RealRunsOverlaid) {
   if (!haveMatplotlib()) GTEST_SKIP() << "skipped: /usr/bin/python3 has no matplotlib";
