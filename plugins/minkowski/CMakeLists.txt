@@ -7,6 +7,12 @@ find_package(CGAL REQUIRED)
 add_library(softafford_minkowski_geometry STATIC src/convex_sets_cgal.cpp
             src/convex_polygon_merge.cpp)
 target_link_libraries(softafford_minkowski_geometry PUBLIC SoftAfford::sdk PRIVATE CGAL::CGAL)
+# Under UBSan, CGAL's arrangement iterators (used by minkowski_sum_2) report downcasts of
+# Arr_face to its derived Face as invalid (a known false positive: CGAL/cgal#9140, open; the
+# object is of the derived type, the check cannot see it): no vptr check in this one file.
+if(SOFTAFFORD_SANITIZE)
+  set_source_files_properties(src/convex_sets_cgal.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 add_library(softafford_minkowski_impl STATIC
   src/action_set_support.cpp
   src/manipulability.cpp
