@@ -60,11 +60,16 @@ std::string plotScriptPath() {
       .string();
 }
 
-std::string plotLabel(const RunRecord& run) {
-  std::string base = fs::path(run.dir).lexically_normal().filename().string();
+// The last name of a directory as given: `runs/a`, `runs/a/` and `runs/a/.` all give `a`.
+std::string directoryLabel(const std::string& dir) {
+  std::string base = fs::path(dir).lexically_normal().filename().string();
   if (base.empty() || base == ".")
-    base = fs::path(run.dir).lexically_normal().parent_path().filename().string();
-  if (base.empty()) base = run.dir;
+    base = fs::path(dir).lexically_normal().parent_path().filename().string();
+  return base.empty() ? dir : base;
+}
+
+std::string plotLabel(const RunRecord& run) {
+  const std::string base = directoryLabel(run.dir);
   return run.controller == "-" ? base : base + " (" + run.controller + ")";
 }
 
@@ -127,11 +132,10 @@ int plotRuns(const std::vector<std::string>& run_dirs, const std::string& out_di
   // -I: isolated mode, no PYTHONPATH or user site-packages of another Python leaking in.
   std::vector<std::string> args = {python, "-I", script, "--out", out_dir};
   for (const auto& sweep : sweeps)
-    args.insert(args.end(),
-                {"--sweep", sweep, fs::path(sweep).lexically_normal().filename().string()});
+    args.insert(args.end(), {"--sweep", sweep, directoryLabel(sweep)});
   for (const auto& dir : sets)
     args.insert(args.end(), {"--sets", (fs::path(dir) / "manipulability_sets.json").string(),
-                             fs::path(dir).lexically_normal().filename().string()});
+                             directoryLabel(dir)});
   for (const auto& run : runs) {
     args.insert(args.end(), {"--run", (fs::path(run.dir) / "log.csv").string(), plotLabel(run),
                              optionalText(run.strain_limit), optionalText(run.strain_limit_min),

@@ -84,6 +84,32 @@ TEST(PlotErrors, MalformedLogIsLocated) {
   EXPECT_TRUE(isPng(out + "/loss.png"));
 }
 
+// Each figure's legend names a directory by its last name, however the path is written: with
+// a trailing slash the label was empty for sweeps and affordance sets. A fake interpreter
+// records the arguments the plot script would get.
+TEST(Plot, LabelsDirectoriesWrittenWithATrailingSlash) {
+  const std::string base = freshDir("labels");
+  const std::string sets = base + "/affordance_55_98";
+  fs::create_directories(sets);
+  writeFile(sets + "/ranking.csv", "rank\n");
+  writeFile(sets + "/manipulability_sets.json", "{}\n");
+  const std::string run = writtenRun("labelled", "mpc", 1e-5);
+  const std::string recorder = base + "/record-arguments";
+  writeFile(recorder, "#!/bin/sh\nfor a in \"$@\"; do echo \"$a\"; done > \"$0.args\"\n");
+  fs::permissions(recorder, fs::perms::owner_all);
+  setenv("SOFTAFFORD_PYTHON", recorder.c_str(), 1);
+  CliResult r = runCli({"plot", sets + "/", "--out", base + "/plots"});
+  const std::string sets_args = readFile(recorder + ".args");
+  r = runCli({"plot", run + "/", "--out", base + "/plots"});
+  const std::string run_args = readFile(recorder + ".args");
+  unsetenv("SOFTAFFORD_PYTHON");
+  EXPECT_NE(sets_args.find("manipulability_sets.json\naffordance_55_98\n"), std::string::npos)
+      << sets_args;
+  EXPECT_NE(run_args.find("log.csv\n" + fs::path(run).filename().string() + " (mpc)\n"),
+            std::string::npos)
+      << run_args;
+}
+
 TEST(PlotErrors, MissingInterpreterOrMatplotlib) {
   const std::string run = writtenRun("interp", "mpc", 1e-5);
   const std::string out = freshDir("plots-none");
