@@ -36,6 +36,17 @@
 #   equilibrium); 40.6 mm with 1.34 after 150 steps.
 # The closest approach under det F <= 1.4 is about 40 mm; this pipeline's 42.4 mm at det F
 # 1.379 is within 2.3 mm of it.
+# Where the strain sits (session 9, the plant's per-tet det F from `output.frames_every`):
+# at the end of liver_retraction_jt.yaml 12 of 11520 tets are above 1.4, and the worst ones
+# all have the grasped node as a vertex (the tool has moved 11 cm, the tet's other nodes lag
+# by 7-11 cm): the strain of a point load, which no controller can avoid. Spreading the load
+# does not bring the task under 1.4 either (jacobian_transpose, plant det F at the target):
+# - the tool on the control point itself (contacts [1306], so it moves only the 7.3 cm of the
+#   target): 1.746 with one grasped node, 1.666 with grasp_radius 0.015 (5 nodes);
+# - a rigid surface patch around 1290, grasp_radius 0.03 (16 nodes) / 0.05 (33 nodes, the
+#   control point inside it, so the patch carries it): 1.454 / 1.413; with the 5 cm patch the
+#   largest volume ratios are at the patch's rim (1.41) and at the edge of the fixed base
+#   (1.35: shearing a 17.6 cm tall body by 7 cm against its clamped base).
 #
 #   softafford run configs/liver/liver_retraction_mpc.yaml
 name: liver_retraction_mpc
