@@ -150,10 +150,10 @@ void tickBench(benchmark::State& state, Which which) {
   int ticks = 0;
   // CPU time per stage (thread clock), summed over the ticks.
   double step_s = 0.0, input_s = 0.0, jacobian_s = 0.0, strain_s = 0.0, gj_s = 0.0, solve_s = 0.0,
-         total_s = 0.0, evaluations = 0.0;
+         total_s = 0.0, evaluations = 0.0, step_iterations = 0.0;
   for (auto _ : state) {
     const double t0 = threadCpuSeconds();
-    s.model->step(action);  // the core steps the model with the applied action
+    step_iterations += s.model->step(action).iterations;  // the core steps it with the action
     const double t1 = threadCpuSeconds();
     const ControlInput in = s.input();
     const double t2 = threadCpuSeconds();
@@ -186,6 +186,7 @@ void tickBench(benchmark::State& state, Which which) {
   state.counters["GJ_ms"] = gj_s * per_tick;
   state.counters["mpc_solve_ms"] = solve_s * per_tick;
   state.counters["evaluations"] = ticks > 0 ? evaluations / ticks : 0.0;
+  state.counters["step_iterations"] = ticks > 0 ? step_iterations / ticks : 0.0;
 }
 
 void pretensionSolve(benchmark::State& state) {
