@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "rotation_kernels.hpp"
+#include "tet_hessian_batch.hpp"
 #include "tet_stretch_batch.hpp"
 
 namespace softafford::pd {
@@ -407,6 +408,86 @@ double projectAll(ConstraintGroup& g, const Eigen::MatrixXd& X, Eigen::MatrixXd*
       });
 }
 
+// hessianAll for tets on a batched path: F's polar rotation and signed SVD as in
+// forEachElement, then the blocks in batches (tet_hessian_batch.hpp).
+void tetHessianBatches(ConstraintGroup& g, const Eigen::MatrixXd& X,
+                       const std::vector<int>& elements, int threads, bool parallel, SimdPath path,
+                       const CorrectionSink& sink) {
+  const int count = static_cast<int>(elements.size());
+  const bool fused = g.kind == ProjectionKind::Rotation && !g.volume_weight.empty();
+  const bool has_rotation = g.kind == ProjectionKind::Rotation;
+  const bool has_volume = fused || g.kind == ProjectionKind::Volume;
+  const int batches = (count + kSimdBatch - 1) / kSimdBatch;
+#pragma omp parallel for num_threads(threads) schedule(static) if (parallel)
+  for (int bi = 0; bi < batches; ++bi) {
+    TetStretchBatch stretch;
+    TetHessianBatch hb;
+    const int begin = bi * kSimdBatch;
+    const int lanes = stretch.lanes = std::min(kSimdBatch, count - begin);
+    int index[kSimdBatch];
+    for (int l = 0; l < lanes; ++l) {
+      const int i = index[l] = elements[begin + l];
+      const int* nodes = g.nodesOf(i);
+      const Eigen::Map<const Eigen::Matrix<double, 4, 3>> G(g.gOf(i));
+      Eigen::Matrix<double, 4, 3> Xe;
+      for (int a = 0; a < 4; ++a) Xe.row(a) = X.row(nodes[a]);
+      stretch.F[l] = Xe.transpose() * G;
+      for (int a = 0; a < 4; ++a)
+        for (int c = 0; c < 3; ++c) hb.G[a * 3 + c][l] = G(a, c);
+      // As Kernel::volume: inside a band the projection needs no decomposition.
+      const double p = stretch.F[l].determinant();
+      stretch.needs_svd[l] =
+          has_volume && !(g.range_min < g.range_max && p >= g.range_min && p <= g.range_max);
+      stretch.needs_rotation[l] = has_rotation || stretch.needs_svd[l];
+      stretch.warm[l] = &g.warm[i];
+      stretch.warm_eigen[l] = has_volume ? &g.warm_eigen[i] : nullptr;
+      const double w = g.weight[i];
+      const double wv = fused ? g.volume_weight[i] : has_volume ? w : 0.0;
+      hb.w_rotation[l] = has_rotation ? w - wv : 0.0;
+      hb.w_volume[l] = wv;
+    }
+    computeTetStretches(path, stretch);
+    for (int l = 0; l < lanes; ++l) {
+      const Mat3& F = stretch.F[l];
+      const Mat3 R = stretch.needs_rotation[l] ? stretch.R[l] : Mat3::Identity();
+      Mat3 U = Mat3::Identity(), V = Mat3::Identity(), Jh = Mat3::Identity();
+      double csym[3] = {1.0, 1.0, 1.0}, canti[3] = {1.0, 1.0, 1.0};
+      if (stretch.needs_svd[l]) {  // as Kernel::volume and spectralDerivative
+        const Svd3& svd = stretch.svd[l];
+        const VolumeSpectrum<3> sp = volumeSpectrum<3>(svd.s, g.range_min, g.range_max, true);
+        U = svd.U, V = svd.V, Jh = sp.Jh;
+        constexpr int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+        for (int k = 0; k < 3; ++k) {
+          const int i = pairs[k][0], j = pairs[k][1];
+          csym[k] = 0.5 * (1.0 + (sp.s(i) + sp.s(j)) / (sp.r(i) + sp.r(j)));
+          const double ssum = sp.s(i) + sp.s(j);
+          canti[k] = (sp.h(i) + sp.h(j)) / (std::abs(ssum) > 1e-12 ? ssum : 1e-12);
+        }
+      }
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          hb.F[r * 3 + c][l] = F(r, c);
+          hb.R[r * 3 + c][l] = R(r, c);
+          hb.U[r * 3 + c][l] = U(r, c);
+          hb.V[r * 3 + c][l] = V(r, c);
+          hb.Jh[r * 3 + c][l] = Jh(r, c);
+        }
+      for (int k = 0; k < 3; ++k) {
+        hb.csym[k][l] = csym[k];
+        hb.canti[k][l] = canti[k];
+      }
+    }
+    tetHessianBatch(path, lanes, hb);
+    for (int l = 0; l < lanes; ++l) {
+      double H[144];
+      for (int p = 0; p < 12; ++p)
+        for (int q = p; q < 12; ++q)
+          H[p * 12 + q] = H[q * 12 + p] = hb.H[tetHessianUpperIndex(p, q)][l];
+      sink(index[l], H);
+    }
+  }
+}
+
 template <int D, int K, int NN>
 void hessianAll(ConstraintGroup& g, const Eigen::MatrixXd& X, const std::vector<int>& elements,
                 int threads, const CorrectionSink& sink) {
@@ -414,6 +495,14 @@ void hessianAll(ConstraintGroup& g, const Eigen::MatrixXd& X, const std::vector<
   constexpr int ND = NN * D;
   const int count = static_cast<int>(elements.size());
   const bool use_warm = prepareWarmStarts<D, K>(g);
+  if constexpr (D == 3 && K == 3 && NN == 4) {
+    const SimdPath path = elementSimdPath();
+    if (path != SimdPath::Off && g.kind != ProjectionKind::Bending) {
+      tetHessianBatches(g, X, elements, threads, threads > 1 && count >= kParallelColourMinimum,
+                        path, sink);
+      return;
+    }
+  }
   forEachElement<D, K, NN>(
       g, X, elements.data(), count, threads, threads > 1 && count >= kParallelColourMinimum,
       [&](int i, const typename Ker::MatF& F, const typename Ker::MatF* R, const Svd3* svd) {
