@@ -201,10 +201,10 @@ GroupOutput evaluate(ConstraintGroup& g, const Eigen::MatrixXd& X) {
   return out;
 }
 
-// Whole tet groups (strain + volume fused, as the plugin builds them; volume alone; equality
-// and band ranges), at two deformed states in turn so that the warm starts of the second
-// come from the first: the batched paths give the element-by-element projections,
-// energies and Hessian blocks.
+// Whole tet groups (strain + volume fused, as the plugin builds them; volume alone; strain
+// alone; equality and band ranges), at two deformed states in turn so that the warm starts of the
+// second come from the first: the batched paths give the element-by-element projections, energies
+// and Hessian blocks.
 TEST(PdSimd, BatchedTetKernelsEqualTheElementByElementOnes) {
   PathGuard guard;
   const Mesh mesh = makeBox(0.03, 0.03, 0.03, 0.01);  // 162 tets
@@ -227,16 +227,14 @@ TEST(PdSimd, BatchedTetKernelsEqualTheElementByElementOnes) {
     states.push_back(X);
   }
   for (const auto& [lo, hi] : {std::pair{1.0, 1.0}, std::pair{0.97, 1.05}})
-    for (bool fused : {true, false}) {
+    for (const char* terms : {"fused", "volume", "rotation"}) {
       material.volume_min = lo;
       material.volume_max = hi;
       ConstraintGroup group = buildMeshConstraints(mesh, material).groups.at(0);
       ASSERT_EQ(group.cols, 3);
       ASSERT_FALSE(group.volume_weight.empty());
-      if (!fused) {
-        group.kind = ProjectionKind::Volume;
-        group.volume_weight.clear();
-      }
+      if (std::string(terms) != "fused") group.volume_weight.clear();
+      if (std::string(terms) == "volume") group.kind = ProjectionKind::Volume;
       if (lo < hi) {  // the band case has elements on both sides of the band
         int inside = 0;
         for (int i = 0; i < group.count(); ++i) {
@@ -259,9 +257,8 @@ TEST(PdSimd, BatchedTetKernelsEqualTheElementByElementOnes) {
         for (size_t s = 0; s < states.size(); ++s) {
           const GroupOutput got = evaluate(batched, states[s]);
           const GroupOutput& want = expected[s];
-          const std::string what = std::string(simdPathName(path)) +
-                                   (fused ? " fused" : " volume") + " range " + std::to_string(lo) +
-                                   " state " + std::to_string(s);
+          const std::string what = std::string(simdPathName(path)) + " " + terms + " range " +
+                                   std::to_string(lo) + " state " + std::to_string(s);
           EXPECT_GT(want.energy, 0.0) << what;
           EXPECT_NEAR(got.energy, want.energy, 1e-12 * want.energy) << what;
           EXPECT_LT((got.P - want.P).cwiseAbs().maxCoeff(), 1e-12) << what;
@@ -271,7 +268,8 @@ TEST(PdSimd, BatchedTetKernelsEqualTheElementByElementOnes) {
             diff = std::max(diff, std::abs(got.H[k] - want.H[k]));
           }
           EXPECT_GT(scale, 0.0) << what;
-          EXPECT_LT(diff, 1e-12 * scale) << what;  // measured: <= 1.4e-15 (P, H and energy)
+          // measured: <= 1.4e-15 for P and the energy, 1.5e-15 for H (tet_hessian_batch)
+          EXPECT_LT(diff, 1e-12 * scale) << what;
         }
       }
     }
