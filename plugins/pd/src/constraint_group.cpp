@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "batched_volume_spectrum3.hpp"
 #include "rotation_kernels.hpp"
 #include "tet_hessian_batch.hpp"
 #include "tet_stretch_batch.hpp"
@@ -447,34 +448,29 @@ void tetHessianBatches(ConstraintGroup& g, const Eigen::MatrixXd& X,
       hb.w_volume[l] = wv;
     }
     computeTetStretches(path, stretch);
+    VolumeSpectrum3Batch spectrum;  // as Kernel::volume and spectralDerivative
+    spectrum.lo = g.range_min;
+    spectrum.hi = g.range_max;
+    for (int l = 0; l < lanes; ++l)
+      for (int k = 0; k < 3; ++k)
+        spectrum.s[k][l] = stretch.needs_svd[l] ? stretch.svd[l].s(k) : 1.0;
+    volumeSpectrum3Batch(path, lanes, spectrum);
     for (int l = 0; l < lanes; ++l) {
       const Mat3& F = stretch.F[l];
+      const bool spectral = stretch.needs_svd[l];
       const Mat3 R = stretch.needs_rotation[l] ? stretch.R[l] : Mat3::Identity();
-      Mat3 U = Mat3::Identity(), V = Mat3::Identity(), Jh = Mat3::Identity();
-      double csym[3] = {1.0, 1.0, 1.0}, canti[3] = {1.0, 1.0, 1.0};
-      if (stretch.needs_svd[l]) {  // as Kernel::volume and spectralDerivative
-        const Svd3& svd = stretch.svd[l];
-        const VolumeSpectrum<3> sp = volumeSpectrum<3>(svd.s, g.range_min, g.range_max, true);
-        U = svd.U, V = svd.V, Jh = sp.Jh;
-        constexpr int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
-        for (int k = 0; k < 3; ++k) {
-          const int i = pairs[k][0], j = pairs[k][1];
-          csym[k] = 0.5 * (1.0 + (sp.s(i) + sp.s(j)) / (sp.r(i) + sp.r(j)));
-          const double ssum = sp.s(i) + sp.s(j);
-          canti[k] = (sp.h(i) + sp.h(j)) / (std::abs(ssum) > 1e-12 ? ssum : 1e-12);
-        }
-      }
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
+          const double id = r == c ? 1.0 : 0.0;
           hb.F[r * 3 + c][l] = F(r, c);
           hb.R[r * 3 + c][l] = R(r, c);
-          hb.U[r * 3 + c][l] = U(r, c);
-          hb.V[r * 3 + c][l] = V(r, c);
-          hb.Jh[r * 3 + c][l] = Jh(r, c);
+          hb.U[r * 3 + c][l] = spectral ? stretch.svd[l].U(r, c) : id;
+          hb.V[r * 3 + c][l] = spectral ? stretch.svd[l].V(r, c) : id;
+          hb.Jh[r * 3 + c][l] = spectral ? spectrum.Jh[r * 3 + c][l] : id;
         }
       for (int k = 0; k < 3; ++k) {
-        hb.csym[k][l] = csym[k];
-        hb.canti[k][l] = canti[k];
+        hb.csym[k][l] = spectral ? spectrum.csym[k][l] : 1.0;
+        hb.canti[k][l] = spectral ? spectrum.canti[k][l] : 1.0;
       }
     }
     tetHessianBatch(path, lanes, hb);
