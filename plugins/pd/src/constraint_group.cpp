@@ -476,9 +476,8 @@ void tetHessianBatches(ConstraintGroup& g, const Eigen::MatrixXd& X,
     tetHessianBatch(path, lanes, hb);
     for (int l = 0; l < lanes; ++l) {
       double H[144];
-      for (int p = 0; p < 12; ++p)
-        for (int q = p; q < 12; ++q)
-          H[p * 12 + q] = H[q * 12 + p] = hb.H[tetHessianUpperIndex(p, q)][l];
+      for (int p = 0, upper = 0; p < 12; ++p)
+        for (int q = p; q < 12; ++q, ++upper) H[p * 12 + q] = H[q * 12 + p] = hb.H[upper][l];
       sink(index[l], H);
     }
   }

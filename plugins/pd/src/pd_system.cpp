@@ -276,7 +276,8 @@ void PdSystem::buildHessianPattern() {
         for (int b = 0; b < NN; ++b) {
           const int fb = free_index_[nodes[b]];
           if (fb >= 0)
-            pair_position_[gi][(static_cast<size_t>(i) * NN + a) * NN + b] = blockPosition(fa, fb);
+            pair_position_[gi][(static_cast<size_t>(i) * NN + a) * NN + b] =
+                outer[d * fa] + blockPosition(fa, fb);
         }
       }
     }
@@ -360,6 +361,31 @@ Eigen::MatrixXd PdSystem::elasticGradient(const Eigen::MatrixXd& X,
   return laplacian_ * X - elastic_rhs;
 }
 
+template <int D, int NN>
+void PdSystem::scatterCorrection(const int* nodes, const int* offsets, const double* Hv,
+                                 double* values, Eigen::MatrixXd& B) const {
+  constexpr int ND = NN * D;
+  const int* outer = hessian_.H.outerIndexPtr();
+  for (int a = 0; a < NN; ++a) {
+    const int fa = free_index_[nodes[a]];
+    if (fa < 0) continue;
+    const int stride = outer[D * fa + 1] - outer[D * fa];  // the D rows of a node: same pattern
+    for (int b = 0; b < NN; ++b) {
+      const int p = offsets[a * NN + b];
+      if (p >= 0) {
+        for (int r = 0; r < D; ++r) {
+          double* row = values + p + r * stride;
+          const double* src = Hv + (a * D + r) * ND + b * D;
+          for (int j = 0; j < D; ++j) row[j] -= src[j];
+        }
+      } else if (const int jc = contact_index_[nodes[b]]; jc >= 0) {
+        for (int r = 0; r < D; ++r)
+          for (int j = 0; j < D; ++j) B(D * fa + r, D * jc + j) += Hv[(a * D + r) * ND + b * D + j];
+      }
+    }
+  }
+}
+
 const PdHessian& PdSystem::assembleHessian(SystemMode mode, const Eigen::MatrixXd& X) {
   // A Jacobian and a VJP at the same state (the usual MPC call pair) share one assembly.
   if (assembled_mode_ == mode && assembled_at_.rows() == X.rows() &&
@@ -372,34 +398,22 @@ const PdHessian& PdSystem::assembleHessian(SystemMode mode, const Eigen::MatrixX
   std::copy(constant.data(), constant.data() + constant.size(), hessian_.H.valuePtr());
   hessian_.B = coupling_constant_;
   double* values = hessian_.H.valuePtr();
-  const int* outer = hessian_.H.outerIndexPtr();
   const int d = d_;
   for (size_t gi = 0; gi < groups_.size(); ++gi) {
     ConstraintGroup& g = groups_[gi];
     if (g.isQuadratic()) continue;
-    const int NN = g.nodes_per, ND = NN * d;
+    const int NN = g.nodes_per;
     const std::vector<int>& positions = pair_position_[gi];
     // Scatters Hvar_i into H_ff (subtracted) and into B = -H_fc E (added); elements of one
     // colour share no node, so their scatters never touch the same entries.
     const CorrectionSink scatter = [&](int i, const double* Hv) {
-      const int* nodes = g.nodesOf(i);
-      for (int a = 0; a < NN; ++a) {
-        const int fa = free_index_[nodes[a]];
-        if (fa < 0) continue;
-        for (int b = 0; b < NN; ++b) {
-          const int p = positions[(static_cast<size_t>(i) * NN + a) * NN + b];
-          if (p >= 0) {
-            for (int r = 0; r < d; ++r) {
-              double* row = values + outer[d * fa + r] + p;
-              const double* src = Hv + (a * d + r) * ND + b * d;
-              for (int j = 0; j < d; ++j) row[j] -= src[j];
-            }
-          } else if (const int jc = contact_index_[nodes[b]]; jc >= 0) {
-            for (int r = 0; r < d; ++r)
-              for (int j = 0; j < d; ++j)
-                hessian_.B(d * fa + r, d * jc + j) += Hv[(a * d + r) * ND + b * d + j];
-          }
-        }
+      const int* offsets = positions.data() + static_cast<size_t>(i) * NN * NN;
+      if (d == 3 && NN == 4) {
+        scatterCorrection<3, 4>(g.nodesOf(i), offsets, Hv, values, hessian_.B);
+      } else if (d == 3 && NN == 3) {
+        scatterCorrection<3, 3>(g.nodesOf(i), offsets, Hv, values, hessian_.B);
+      } else {
+        scatterCorrection<2, 3>(g.nodesOf(i), offsets, Hv, values, hessian_.B);
       }
     };
     if (threads_ == 1) {

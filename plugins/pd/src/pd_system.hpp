@@ -131,13 +131,21 @@ class PdSystem {
   CholmodFactor step_factor_, static_factor_;
   std::string static_error_;
 
+  // Subtracts one element's Hessian correction Hv ((NN D)^2, row-major) from H's values at
+  // `offsets` (its pair_position_ entries) and adds its free-contact blocks to B.
+  template <int D, int NN>
+  void scatterCorrection(const int* nodes, const int* offsets, const double* Hv, double* values,
+                         Eigen::MatrixXd& B) const;
+
   // Hessian pattern: block-row structure of free nodes.
   PdHessian hessian_;
   SystemMode assembled_mode_ = SystemMode::Step;
   Eigen::MatrixXd assembled_at_;  // positions of the last assembly (empty: none)
   Vector constant_values_step_, constant_values_static_;
-  Eigen::MatrixXd coupling_constant_;                   // -L_fc (x) I
-  std::vector<std::vector<int>> pair_position_;         // per group: count*NN*NN, -1 if absent
+  Eigen::MatrixXd coupling_constant_;  // -L_fc (x) I
+  // per group, count*NN*NN: offset in H's values of the first row of each element block
+  // (a, b), -1 if absent (the block's rows follow at the stride of node a's rows)
+  std::vector<std::vector<int>> pair_position_;
   std::vector<std::vector<std::vector<int>>> colours_;  // per group: constraints by colour
   std::vector<std::vector<int>> in_order_;              // per group: 0 .. count-1
 };
