@@ -236,7 +236,7 @@ struct Kernel {
   // (3x3 only, optional, given with `rotation`): F's signed SVD, if already known.
   static MatF volume(const MatF& F, double lo, double hi, Eigen::Quaterniond* warm,
                      Eigen::Quaterniond* warm_eigen, MatDP* dP, const MatF* rotation = nullptr,
-                     const Svd3* known_svd = nullptr) {
+                     const Svd3* known_svd = nullptr, const double* known_h = nullptr) {
     const double p = product(F);
     // Inside a band the projection is the identity; an equality (lo == hi) always uses the
     // manifold projection, whose derivative on the manifold is the tangent projector.
@@ -261,6 +261,10 @@ struct Kernel {
       const Svd32 svd = svd32(F);
       U = svd.U, V = svd.V, s = svd.s, normal = svd.normal;
     }
+    if (known_h && !dP) {  // the projected singular values, from volumeSpectrum3Batch
+      const Eigen::Map<const Eigen::Matrix<double, K, 1>> h(known_h);
+      return U * h.asDiagonal() * V.transpose();
+    }
     const VolumeSpectrum<K> sp = volumeSpectrum<K>(s, lo, hi, dP != nullptr);
     if (dP) *dP = spectralDerivative<D, K>(U, V, sp, normal);
     return U * sp.h.asDiagonal() * V.transpose();
@@ -271,12 +275,13 @@ struct Kernel {
   // matrix, right-hand side and Hessian as the two terms, sharing F and its polar rotation.
   static MatF strainAndVolume(const ConstraintGroup& g, int i, const MatF& F,
                               Eigen::Quaterniond* warm, Eigen::Quaterniond* warm_eigen, MatDP* dP,
-                              double* energy, const MatF* known_rotation, const Svd3* known_svd) {
+                              double* energy, const MatF* known_rotation, const Svd3* known_svd,
+                              const double* known_h) {
     const double w = g.weight[i], wv = g.volume_weight[i], ws = w - wv;
     MatDP dR, dV;
     const MatF R = rotation(F, warm, dP ? &dR : nullptr, known_rotation);
-    const MatF Pv =
-        volume(F, g.range_min, g.range_max, warm, warm_eigen, dP ? &dV : nullptr, &R, known_svd);
+    const MatF Pv = volume(F, g.range_min, g.range_max, warm, warm_eigen, dP ? &dV : nullptr, &R,
+                           known_svd, known_h);
     if (energy) *energy = 0.5 * ws * (F - R).squaredNorm() + 0.5 * wv * (F - Pv).squaredNorm();
     if (dP) *dP = (ws * dR + wv * dV) / w;
     return (ws * R + wv * Pv) / w;
@@ -285,18 +290,21 @@ struct Kernel {
   // P(F) of constraint i, its derivative (if dP) and its energy w/2 ||F - P||^2 (if energy;
   // the sum over both terms for a fused strain and volume constraint). `known_rotation` and
   // `known_svd` (3x3 only, optional): F's polar rotation and signed SVD, if already computed
-  // (by the batched kernels below).
+  // (by the batched kernels below); `known_h` (with known_svd, no dP): the projected singular
+  // values of the volume term.
   static MatF project(const ConstraintGroup& g, int i, const MatF& F, Eigen::Quaterniond* warm,
                       Eigen::Quaterniond* warm_eigen, MatDP* dP, double* energy = nullptr,
-                      const MatF* known_rotation = nullptr, const Svd3* known_svd = nullptr) {
+                      const MatF* known_rotation = nullptr, const Svd3* known_svd = nullptr,
+                      const double* known_h = nullptr) {
     if constexpr (K != 1) {
       if (g.kind == ProjectionKind::Rotation && !g.volume_weight.empty())
-        return strainAndVolume(g, i, F, warm, warm_eigen, dP, energy, known_rotation, known_svd);
+        return strainAndVolume(g, i, F, warm, warm_eigen, dP, energy, known_rotation, known_svd,
+                               known_h);
       if (g.kind != ProjectionKind::Bending) {
         const MatF P = g.kind == ProjectionKind::Rotation
                            ? rotation(F, warm, dP, known_rotation)
                            : volume(F, g.range_min, g.range_max, warm, warm_eigen, dP,
-                                    known_rotation, known_svd);
+                                    known_rotation, known_svd, known_h);
         if (energy) *energy = 0.5 * g.weight[i] * (F - P).squaredNorm();
         return P;
       }
@@ -337,11 +345,12 @@ inline Eigen::Quaterniond* warmEigen(ConstraintGroup& g, int i, bool use_warm) {
              : nullptr;
 }
 
-// Calls body(i, F_i, known_rotation, known_svd) for the elements elements[0 .. count) (all of
-// the group's if `elements` is null) and returns the sum of the results (in element order on
-// each thread). Tets with a volume term go in batches whose stretch eigenvectors are computed
-// side by side (tet_stretch_batch.hpp) unless elementSimdPath() is Off; the body then receives
-// their polar rotations and signed SVDs, else null pointers (the kernels compute them).
+// Calls body(i, F_i, known_rotation, known_svd, known_h) for the elements elements[0 .. count)
+// (all of the group's if `elements` is null) and returns the sum of the results (in element
+// order on each thread). Tets with a volume term go in batches whose stretch eigenvectors and
+// projected singular values are computed side by side (tet_stretch_batch.hpp,
+// batched_volume_spectrum3.hpp) unless elementSimdPath() is Off; the body then receives their
+// polar rotations, signed SVDs and h, else null pointers (the kernels compute them).
 template <int D, int K, int NN, class Body>
 double forEachElement(ConstraintGroup& g, const Eigen::MatrixXd& X, const int* elements, int count,
                       int threads, bool parallel, Body&& body) {
@@ -376,9 +385,19 @@ double forEachElement(ConstraintGroup& g, const Eigen::MatrixXd& X, const int* e
           batch.warm_eigen[l] = &g.warm_eigen[i];
         }
         computeTetStretches(path, batch);
+        VolumeSpectrum3Batch spectrum;
+        spectrum.lo = g.range_min;
+        spectrum.hi = g.range_max;
         for (int l = 0; l < batch.lanes; ++l)
-          total += body(index[l], batch.F[l], batch.needs_rotation[l] ? &batch.R[l] : nullptr,
-                        batch.needs_svd[l] ? &batch.svd[l] : nullptr);
+          for (int k = 0; k < 3; ++k)
+            spectrum.s[k][l] = batch.needs_svd[l] ? batch.svd[l].s(k) : 1.0;
+        volumeSpectrum3Batch(path, batch.lanes, spectrum);
+        for (int l = 0; l < batch.lanes; ++l) {
+          const double h[3] = {spectrum.h[0][l], spectrum.h[1][l], spectrum.h[2][l]};
+          total +=
+              body(index[l], batch.F[l], batch.needs_rotation[l] ? &batch.R[l] : nullptr,
+                   batch.needs_svd[l] ? &batch.svd[l] : nullptr, batch.needs_svd[l] ? h : nullptr);
+        }
       }
       return total;
     }
@@ -386,7 +405,7 @@ double forEachElement(ConstraintGroup& g, const Eigen::MatrixXd& X, const int* e
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(+ : total) if (parallel)
   for (int k = 0; k < count; ++k) {
     const int i = elements ? elements[k] : k;
-    total += body(i, gradient(i), nullptr, nullptr);
+    total += body(i, gradient(i), nullptr, nullptr, nullptr);
   }
   return total;
 }
@@ -399,11 +418,12 @@ double projectAll(ConstraintGroup& g, const Eigen::MatrixXd& X, Eigen::MatrixXd*
   const bool use_warm = prepareWarmStarts<D, K>(g);
   return forEachElement<D, K, NN>(
       g, X, nullptr, count, threads, threads > 1 && count >= kParallelMinimum,
-      [&](int i, const typename Ker::MatF& F, const typename Ker::MatF* R, const Svd3* svd) {
+      [&](int i, const typename Ker::MatF& F, const typename Ker::MatF* R, const Svd3* svd,
+          const double* h) {
         double element_energy = 0.0;
         const typename Ker::MatF P =
             Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, warmEigen(g, i, use_warm),
-                         nullptr, &element_energy, R, svd);
+                         nullptr, &element_energy, R, svd, h);
         if (Pstack) Pstack->block(row_offset + i * K, 0, K, D) = P.transpose();
         return element_energy;
       });
@@ -498,25 +518,28 @@ void hessianAll(ConstraintGroup& g, const Eigen::MatrixXd& X, const std::vector<
       return;
     }
   }
-  forEachElement<D, K, NN>(
-      g, X, elements.data(), count, threads, threads > 1 && count >= kParallelColourMinimum,
-      [&](int i, const typename Ker::MatF& F, const typename Ker::MatF* R, const Svd3* svd) {
-        const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
-        typename Ker::MatDP dP;
-        Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr, warmEigen(g, i, use_warm), &dP,
-                     nullptr, R, svd);
-        // T[(r,c),(b,j)] = sum_c' dP[(r,c),(j,c')] G(b,c'); Hvar[(a,r),(b,j)] = w sum_c G(a,c) T.
-        Eigen::Matrix<double, D * K, ND> T;
-        for (int b = 0; b < NN; ++b)
-          for (int j = 0; j < D; ++j)
-            T.col(b * D + j) = dP.middleCols(j * K, K) * G.row(b).transpose();
-        Eigen::Matrix<double, ND, ND, Eigen::RowMajor> H;
-        const double w = g.weight[i];
-        for (int a = 0; a < NN; ++a)
-          for (int r = 0; r < D; ++r) H.row(a * D + r) = w * (G.row(a) * T.middleRows(r * K, K));
-        sink(i, H.data());
-        return 0.0;
-      });
+  forEachElement<D, K, NN>(g, X, elements.data(), count, threads,
+                           threads > 1 && count >= kParallelColourMinimum,
+                           [&](int i, const typename Ker::MatF& F, const typename Ker::MatF* R,
+                               const Svd3* svd, const double*) {
+                             const Eigen::Map<const Eigen::Matrix<double, NN, K>> G(g.gOf(i));
+                             typename Ker::MatDP dP;
+                             Ker::project(g, i, F, use_warm ? &g.warm[i] : nullptr,
+                                          warmEigen(g, i, use_warm), &dP, nullptr, R, svd);
+                             // T[(r,c),(b,j)] = sum_c' dP[(r,c),(j,c')] G(b,c'); Hvar[(a,r),(b,j)]
+                             // = w sum_c G(a,c) T.
+                             Eigen::Matrix<double, D * K, ND> T;
+                             for (int b = 0; b < NN; ++b)
+                               for (int j = 0; j < D; ++j)
+                                 T.col(b * D + j) = dP.middleCols(j * K, K) * G.row(b).transpose();
+                             Eigen::Matrix<double, ND, ND, Eigen::RowMajor> H;
+                             const double w = g.weight[i];
+                             for (int a = 0; a < NN; ++a)
+                               for (int r = 0; r < D; ++r)
+                                 H.row(a * D + r) = w * (G.row(a) * T.middleRows(r * K, K));
+                             sink(i, H.data());
+                             return 0.0;
+                           });
 }
 
 template <class Fn>
