@@ -6,6 +6,7 @@ add_library(softafford_pd_impl STATIC
   src/batched_volume_spectrum3.cpp
   src/simd_path.cpp
   src/tet_hessian_batch.cpp
+  src/tet_hessian_blocks.cpp
   src/tet_stretch_batch.cpp
   src/triangular_solve.cpp
   src/cholmod_factor.cpp
