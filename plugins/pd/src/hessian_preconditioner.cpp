@@ -52,6 +52,15 @@ bool HessianPreconditioner::refresh(const Eigen::SparseMatrix<double, Eigen::Row
   return ok;
 }
 
+double HessianPreconditioner::factorizationCost() const {
+  // CHOLMOD's flop count prices a simplicial factorisation (column by column, no BLAS-3) at
+  // about a quarter of its time relative to the solves' flops (measured on the 2D Hessians:
+  // 2D 1681 renewed its factor every 3.4 cycles, 0.85 of its Jacobian time); a supernodal one
+  // runs near the solves' rate per flop (tets: right to ~20 %).
+  constexpr double kSimplicialRate = 4.0;
+  return factor_.factorFlops() * (factor_.supernodal() ? 1.0 : kSimplicialRate);
+}
+
 double HessianPreconditioner::iterationCost(int columns, Eigen::Index hessian_nonzeros) const {
   // One PCG iteration: a forward and a backward triangular solve (2 flops per entry of L each)
   // and one product with H, per column.
@@ -60,13 +69,13 @@ double HessianPreconditioner::iterationCost(int columns, Eigen::Index hessian_no
 
 int HessianPreconditioner::iterationBudget(int columns, Eigen::Index hessian_nonzeros) const {
   const double per_iteration = std::max(iterationCost(columns, hessian_nonzeros), 1.0);
-  return static_cast<int>(std::clamp(factor_.factorFlops() / per_iteration, 8.0, 1e6));
+  return static_cast<int>(std::clamp(factorizationCost() / per_iteration, 8.0, 1e6));
 }
 
 void HessianPreconditioner::recordSolve(int iterations, int columns,
                                         Eigen::Index hessian_nonzeros) {
   extra_cost_ += std::max(iterations - 1, 0) * iterationCost(columns, hessian_nonzeros);
-  if (extra_cost_ >= factor_.factorFlops()) stale_ = true;
+  if (extra_cost_ >= factorizationCost()) stale_ = true;
 }
 
 void HessianPreconditioner::clear() {

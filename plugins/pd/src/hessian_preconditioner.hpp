@@ -42,9 +42,12 @@ class HessianPreconditioner {
   /// marks the factor stale once the extra iterations have cost as much as a factorisation.
   void recordSolve(int iterations, int columns, Eigen::Index hessian_nonzeros);
   /// PCG iterations with `columns` right-hand sides that cost as much as one factorisation
-  /// (at least 8: flops undercount simplicial factorisations, which run at a lower rate
-  /// than solves): the budget of a solve with an older factor before it is renewed.
+  /// (factorizationCost(), at least 8): the budget of a solve with an older factor before it
+  /// is renewed.
   int iterationBudget(int columns, Eigen::Index hessian_nonzeros) const;
+  /// The price of one numeric factorisation in solve flops: CHOLMOD's flop count, times 4 for
+  /// a simplicial factor (which runs at about a quarter of the solves' rate per flop).
+  double factorizationCost() const;
   /// True if the factor is of the matrix passed to the last prepare()/refresh().
   bool isCurrent() const { return current_; }
   /// Number of numeric factorisations so far (diagnostics, benchmarks).
