@@ -107,29 +107,8 @@ inline __attribute__((always_inline)) void jacobiLanes(int lanes, Eigen3Batch& b
   for (int l = 0; l < L; ++l) b.V[e][l] = V[e][l];
 }
 
-void runGeneric(int lanes, Eigen3Batch& b) {
-  jacobiLanes(lanes, b);
-}
-
-#if SOFTAFFORD_PD_X86_DISPATCH
-__attribute__((target("avx2"))) void runAvx2(int lanes, Eigen3Batch& b) {
-  jacobiLanes(lanes, b);
-}
-__attribute__((target("avx512f"))) void runAvx512(int lanes, Eigen3Batch& b) {
-  jacobiLanes(lanes, b);
-}
-#endif
-
 }  // namespace
 
-void symmetricEigen3Batch(SimdPath path, int lanes, Eigen3Batch& batch) {
-#if SOFTAFFORD_PD_X86_DISPATCH
-  static constexpr BatchKernel<Eigen3Batch> kernel{"symmetricEigen3Batch", runGeneric, runAvx2,
-                                                   runAvx512};
-#else
-  static constexpr BatchKernel<Eigen3Batch> kernel{"symmetricEigen3Batch", runGeneric};
-#endif
-  runBatch(kernel, path, lanes, batch);
-}
+SOFTAFFORD_PD_BATCH_KERNEL(symmetricEigen3Batch, Eigen3Batch, jacobiLanes)
 
 }  // namespace softafford::pd

@@ -129,29 +129,8 @@ inline __attribute__((always_inline)) void polarLanes(int lanes, Polar3Batch& b)
   }
 }
 
-void runGeneric(int lanes, Polar3Batch& b) {
-  polarLanes(lanes, b);
-}
-
-#if SOFTAFFORD_PD_X86_DISPATCH
-__attribute__((target("avx2"))) void runAvx2(int lanes, Polar3Batch& b) {
-  polarLanes(lanes, b);
-}
-__attribute__((target("avx512f"))) void runAvx512(int lanes, Polar3Batch& b) {
-  polarLanes(lanes, b);
-}
-#endif
-
 }  // namespace
 
-void polarRotation3Batch(SimdPath path, int lanes, Polar3Batch& batch) {
-#if SOFTAFFORD_PD_X86_DISPATCH
-  static constexpr BatchKernel<Polar3Batch> kernel{"polarRotation3Batch", runGeneric, runAvx2,
-                                                   runAvx512};
-#else
-  static constexpr BatchKernel<Polar3Batch> kernel{"polarRotation3Batch", runGeneric};
-#endif
-  runBatch(kernel, path, lanes, batch);
-}
+SOFTAFFORD_PD_BATCH_KERNEL(polarRotation3Batch, Polar3Batch, polarLanes)
 
 }  // namespace softafford::pd

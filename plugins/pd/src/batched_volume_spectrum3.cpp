@@ -94,29 +94,8 @@ inline __attribute__((always_inline)) void spectrumLanes(int lanes, VolumeSpectr
   }
 }
 
-void runGeneric(int lanes, VolumeSpectrum3Batch& b) {
-  spectrumLanes(lanes, b);
-}
-
-#if SOFTAFFORD_PD_X86_DISPATCH
-__attribute__((target("avx2"))) void runAvx2(int lanes, VolumeSpectrum3Batch& b) {
-  spectrumLanes(lanes, b);
-}
-__attribute__((target("avx512f"))) void runAvx512(int lanes, VolumeSpectrum3Batch& b) {
-  spectrumLanes(lanes, b);
-}
-#endif
-
 }  // namespace
 
-void volumeSpectrum3Batch(SimdPath path, int lanes, VolumeSpectrum3Batch& batch) {
-#if SOFTAFFORD_PD_X86_DISPATCH
-  static constexpr BatchKernel<VolumeSpectrum3Batch> kernel{"volumeSpectrum3Batch", runGeneric,
-                                                            runAvx2, runAvx512};
-#else
-  static constexpr BatchKernel<VolumeSpectrum3Batch> kernel{"volumeSpectrum3Batch", runGeneric};
-#endif
-  runBatch(kernel, path, lanes, batch);
-}
+SOFTAFFORD_PD_BATCH_KERNEL(volumeSpectrum3Batch, VolumeSpectrum3Batch, spectrumLanes)
 
 }  // namespace softafford::pd

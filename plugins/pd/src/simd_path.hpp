@@ -77,3 +77,37 @@ void runBatch(const BatchKernel<Batch>& kernel, SimdPath path, int lanes, Batch&
 }
 
 }  // namespace softafford::pd
+
+/// Defines `void NAME(SimdPath path, int lanes, BATCH& batch)` (declared in the kernel's
+/// header), which runs LANES_FUNCTION, `void(int lanes, BATCH&)`, compiled for the path: the
+/// function is always_inline and defined in the same file, so that each target-specific
+/// wrapper gets its own copy of the body. Use inside namespace softafford::pd.
+#if SOFTAFFORD_PD_X86_DISPATCH
+#define SOFTAFFORD_PD_BATCH_KERNEL(NAME, BATCH, LANES_FUNCTION)                                 \
+  namespace {                                                                                   \
+  void NAME##Generic(int lanes, BATCH& b) {                                                     \
+    LANES_FUNCTION(lanes, b);                                                                   \
+  }                                                                                             \
+  __attribute__((target("avx2"))) void NAME##Avx2(int lanes, BATCH& b) {                        \
+    LANES_FUNCTION(lanes, b);                                                                   \
+  }                                                                                             \
+  __attribute__((target("avx512f"))) void NAME##Avx512(int lanes, BATCH& b) {                   \
+    LANES_FUNCTION(lanes, b);                                                                   \
+  }                                                                                             \
+  }                                                                                             \
+  void NAME(SimdPath path, int lanes, BATCH& batch) {                                           \
+    static constexpr BatchKernel<BATCH> kernel{#NAME, NAME##Generic, NAME##Avx2, NAME##Avx512}; \
+    runBatch(kernel, path, lanes, batch);                                                       \
+  }
+#else
+#define SOFTAFFORD_PD_BATCH_KERNEL(NAME, BATCH, LANES_FUNCTION)       \
+  namespace {                                                         \
+  void NAME##Generic(int lanes, BATCH& b) {                           \
+    LANES_FUNCTION(lanes, b);                                         \
+  }                                                                   \
+  }                                                                   \
+  void NAME(SimdPath path, int lanes, BATCH& batch) {                 \
+    static constexpr BatchKernel<BATCH> kernel{#NAME, NAME##Generic}; \
+    runBatch(kernel, path, lanes, batch);                             \
+  }
+#endif

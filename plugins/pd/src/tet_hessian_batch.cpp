@@ -126,29 +126,8 @@ inline __attribute__((always_inline)) void hessianLanes(int lanes, TetHessianBat
     }
 }
 
-void runGeneric(int lanes, TetHessianBatch& b) {
-  hessianLanes(lanes, b);
-}
-
-#if SOFTAFFORD_PD_X86_DISPATCH
-__attribute__((target("avx2"))) void runAvx2(int lanes, TetHessianBatch& b) {
-  hessianLanes(lanes, b);
-}
-__attribute__((target("avx512f"))) void runAvx512(int lanes, TetHessianBatch& b) {
-  hessianLanes(lanes, b);
-}
-#endif
-
 }  // namespace
 
-void tetHessianBatch(SimdPath path, int lanes, TetHessianBatch& batch) {
-#if SOFTAFFORD_PD_X86_DISPATCH
-  static constexpr BatchKernel<TetHessianBatch> kernel{"tetHessianBatch", runGeneric, runAvx2,
-                                                       runAvx512};
-#else
-  static constexpr BatchKernel<TetHessianBatch> kernel{"tetHessianBatch", runGeneric};
-#endif
-  runBatch(kernel, path, lanes, batch);
-}
+SOFTAFFORD_PD_BATCH_KERNEL(tetHessianBatch, TetHessianBatch, hessianLanes)
 
 }  // namespace softafford::pd
