@@ -64,7 +64,7 @@ class PdModel : public DeformationModel {
   /// preconditioner reuses an earlier factor; this forgets all of them.
   void clearWarmStart() {
     for (Eigen::MatrixXd& w : warm_jacobian_) w.resize(0, 0);
-    for (Eigen::MatrixXd& w : older_jacobian_) w.resize(0, 0);
+    for (std::vector<Eigen::MatrixXd>& h : jacobian_history_) h.clear();
     for (HessianPreconditioner& h : hessian_preconditioner_) h.markStale();
   }
   /// Numeric factorisations of the Hessian preconditioner so far (step, static modes).
@@ -123,8 +123,10 @@ class PdModel : public DeformationModel {
   std::vector<double> trace_;
   bool record_trace_ = false;
   std::vector<std::unique_ptr<CholmodFactor::Workspace>> workspaces_;
-  Eigen::MatrixXd warm_jacobian_[2];   ///< last free rows of J per mode (initial guesses)
-  Eigen::MatrixXd older_jacobian_[2];  ///< the one before (for the extrapolated guess)
+  Eigen::MatrixXd warm_jacobian_[2];  ///< last free rows of J per mode (initial guesses)
+  /// The Jacobians before the last (free rows, newest first) per mode: with the last one they
+  /// span the next solve's initial guess (pd_sensitivity.cpp).
+  std::vector<Eigen::MatrixXd> jacobian_history_[2];
   /// Per mode: the Hessian factor of jacobian.preconditioner and of Newton's solves.
   HessianPreconditioner hessian_preconditioner_[2];
 };

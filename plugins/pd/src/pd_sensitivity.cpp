@@ -3,6 +3,7 @@
 // With the prescribed (fixed, contact) dofs eliminated, grad_f g(q_f, q_b) = 0 gives
 // dq_f/da = H_ff^{-1} B with B = -H_fc E, and dL/da = g_c + B^T beta with H_ff beta = g_f
 // (one adjoint solve). H is the exact Hessian at the current state (mass term in Step mode).
+#include <Eigen/QR>
 #include <algorithm>
 #include <string>
 
@@ -15,6 +16,13 @@
 namespace softafford::pd {
 
 namespace {
+// Jacobians whose span gives the next Jacobian's initial guess (the last one included).
+// Measured along pd_bench's trajectories (tets 2197 / 2D 1681, PCG iterations per cycle with
+// the kept Hessian factor): last one or its linear extrapolation 2.68 / 2.90; span of 2: 2.56 /
+// 2.86; 3: 2.10-2.15 / 2.44-2.46; 4: 1.87-1.95 / 2.19-2.21; 5: 1.85-1.90 / 2.19-2.20 (each
+// basis vector costs one product with H of the Jacobian's columns).
+constexpr int kWarmStartBasis = 4;
+
 SystemMode systemMode(JacobianMode mode) {
   return mode == JacobianMode::Step ? SystemMode::Step : SystemMode::Static;
 }
@@ -167,28 +175,62 @@ SolveReport PdModel::jacobian(JacobianMode mode, Matrix& J) {
   const SystemMode sm = systemMode(mode);
   system_->factor(sm);  // throws if a static problem is undetermined
   const PdHessian& hessian = system_->assembleHessian(sm, stateMatrix(q_));
-  // Warm start from the last Jacobian of this mode (same contacts): the state usually moved
+  // Warm start from the last Jacobians of this mode (same contacts): the state usually moved
   // little since, so far fewer iterations are needed; the tolerance is enforced regardless.
-  // Along a smooth trajectory the linear extrapolation from the last two is closer still; of
-  // the two guesses the one with the smaller residual is taken (one extra product with H).
+  // Each column's guess is the combination of that column in the last kWarmStartBasis
+  // Jacobians that is closest to the solution in H's energy norm (a Galerkin projection on
+  // their span, which holds the last one and its polynomial extrapolations along a smooth
+  // trajectory): one product with H for all of them, a small solve per column.
   const int k = sm == SystemMode::Step ? 0 : 1;
   Eigen::MatrixXd& Z = warm_jacobian_[k];
-  Eigen::MatrixXd& older = older_jacobian_[k];
-  Eigen::MatrixXd last = Z;
-  Eigen::MatrixXd HZ;  // H Z of the chosen guess: PCG's first residual needs no new product
-  if (Z.size() > 0 && older.rows() == Z.rows() && older.cols() == Z.cols()) {
-    const Index m = Z.cols();
-    Eigen::MatrixXd guesses(Z.rows(), 2 * m), products;
-    guesses << Z, 2.0 * Z - older;
+  std::vector<Eigen::MatrixXd>& history = jacobian_history_[k];
+  const Index m = hessian.B.cols();
+  auto fits = [&](const Eigen::MatrixXd& A) {
+    return A.rows() == hessian.B.rows() && A.cols() == m;
+  };
+  if (!fits(Z)) history.clear();
+  Eigen::MatrixXd HZ;  // H Z of the guess: PCG's first residual needs no new product
+  if (fits(Z) && !history.empty()) {
+    const int basis = 1 + static_cast<int>(history.size());
+    Eigen::MatrixXd guesses(Z.rows(), basis * m), products;
+    guesses.leftCols(m) = Z;
+    for (int b = 1; b < basis; ++b) guesses.middleCols(b * m, m) = history[b - 1];
     system_->multiplyHessian(guesses, products);
-    const double kept = (hessian.B - products.leftCols(m)).norm();
-    const double extrapolated = (hessian.B - products.rightCols(m)).norm();
-    if (extrapolated < kept) Z = guesses.rightCols(m);
-    HZ = extrapolated < kept ? products.rightCols(m) : products.leftCols(m);
+    Eigen::MatrixXd guess(Z.rows(), m), H_guess(Z.rows(), m);
+    for (Index j = 0; j < m; ++j) {
+      Eigen::MatrixXd G(Z.rows(), basis), HG(Z.rows(), basis);
+      for (int b = 0; b < basis; ++b) {
+        G.col(b) = guesses.col(b * m + j);
+        HG.col(b) = products.col(b * m + j);
+      }
+      // A last Jacobian that already meets the tolerance (the same state again) is kept as
+      // it is, so that repeated calls at one state give the same Jacobian to the bit.
+      const double b_norm = hessian.B.col(j).norm();
+      if ((hessian.B.col(j) - HG.col(0)).norm() <= settings_.jacobian.tolerance * b_norm) {
+        guess.col(j) = G.col(0);
+        H_guess.col(j) = HG.col(0);
+        continue;
+      }
+      const Eigen::MatrixXd A = G.transpose() * HG;  // symmetric positive (semi)definite
+      const Eigen::VectorXd rhs = G.transpose() * hessian.B.col(j);
+      // Nearly parallel history columns make A nearly singular: the pivoted QR drops the
+      // directions below its threshold (relative to A's largest pivot).
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
+      qr.setThreshold(1e-12);
+      Eigen::VectorXd c = qr.solve(rhs);
+      if (!c.allFinite()) c = Eigen::VectorXd::Unit(basis, 0);
+      guess.col(j) = G * c;
+      H_guess.col(j) = HG * c;
+    }
+    history.insert(history.begin(), Z);
+    Z = std::move(guess);
+    HZ = std::move(H_guess);
+  } else if (fits(Z)) {
+    history.insert(history.begin(), Z);
   }
+  if (static_cast<int>(history.size()) > kWarmStartBasis - 1) history.resize(kWarmStartBasis - 1);
   SolveReport report = solveSensitivity(sm, hessian.B, Z, settings_.jacobian, true, nullptr,
                                         HZ.size() > 0 ? &HZ : nullptr);
-  older = std::move(last);
   J.setZero(static_cast<Index>(d) * mesh_.nodeCount(), static_cast<Index>(d) * l);
   const std::vector<int>& free_nodes = system_->freeNodes();
   for (size_t f = 0; f < free_nodes.size(); ++f)

@@ -298,9 +298,10 @@ TEST(PdJacobianStructure, NonConvergenceIsReported) {
 }
 
 // Along a smooth trajectory (the bench's set-up on the 441-node sheet: 0.2 mm contact steps)
-// the guess extrapolated from the last two Jacobians is taken when its residual is smaller:
-// the same Jacobian with fewer PCG iterations than from the last Jacobian alone.
-TEST(PdJacobianStructure, ExtrapolatedWarmStartNeedsFewerIterations) {
+// the guess from the span of the last Jacobians (the energy-norm closest combination, which
+// holds their extrapolations) gives the same Jacobian with fewer PCG iterations than the last
+// Jacobian alone.
+TEST(PdJacobianStructure, SubspaceWarmStartNeedsFewerIterations) {
   const Mesh mesh = makeRectangle(0.1, 0.1, 0.005);
   const NodeList top = nodesAt(mesh, 1, 0.1);
   PdSettings s = tightSettings();
@@ -322,9 +323,10 @@ TEST(PdJacobianStructure, ExtrapolatedWarmStartNeedsFewerIterations) {
       ++i;
     }
   }
-  std::printf("last cycle: %d PCG iterations extrapolated, %d from the last Jacobian\n",
+  std::printf("last cycle: %d PCG iterations from the span, %d from the last Jacobian\n",
               last[0].iterations, last[1].iterations);
-  EXPECT_LE(last[0].iterations, last[1].iterations - 3);
+  EXPECT_LE(last[0].iterations, 14);  // measured 12 (the former pick of the last or its
+  EXPECT_LE(last[0].iterations, last[1].iterations - 8);  // extrapolation: 17), 22 from the last
   EXPECT_LE(maxRelativeColumnError(J[0], J[1]), 1e-6);
 }
 
