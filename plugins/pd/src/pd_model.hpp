@@ -59,9 +59,9 @@ class PdModel : public DeformationModel {
   /// recordObjectiveTrace(true) was called (it costs one more local step).
   const std::vector<double>& lastObjectiveTrace() const { return trace_; }
   void recordObjectiveTrace(bool on) { record_trace_ = on; }
-  /// Jacobian solves start from the previous Jacobian of the same mode (or its linear
-  /// extrapolation from the last two, whichever has the smaller residual), and the `hessian`
-  /// preconditioner reuses an earlier factor; this forgets all of them.
+  /// Jacobian solves start from the span of the last Jacobians of the same mode (the
+  /// energy-norm closest combination), and the `hessian` preconditioner reuses an earlier
+  /// factor; this forgets all of them.
   void clearWarmStart() {
     for (Eigen::MatrixXd& w : warm_jacobian_) w.resize(0, 0);
     for (std::vector<Eigen::MatrixXd>& h : jacobian_history_) h.clear();
