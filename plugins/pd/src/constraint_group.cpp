@@ -386,12 +386,7 @@ double forEachElement(ConstraintGroup& g, const Eigen::MatrixXd& X, const int* e
         }
         computeTetStretches(path, batch);
         VolumeSpectrum3Batch spectrum;
-        spectrum.lo = g.range_min;
-        spectrum.hi = g.range_max;
-        for (int l = 0; l < batch.lanes; ++l)
-          for (int k = 0; k < 3; ++k)
-            spectrum.s[k][l] = batch.needs_svd[l] ? batch.svd[l].s(k) : 1.0;
-        volumeSpectrum3Batch(path, batch.lanes, spectrum);
+        projectStretchSpectrum(path, batch, g.range_min, g.range_max, spectrum);
         for (int l = 0; l < batch.lanes; ++l) {
           const double h[3] = {spectrum.h[0][l], spectrum.h[1][l], spectrum.h[2][l]};
           total +=

@@ -197,12 +197,12 @@ SolveReport PdModel::jacobian(JacobianMode mode, Matrix& J) {
     for (int b = 1; b < basis; ++b) guesses.middleCols(b * m, m) = history[b - 1];
     system_->multiplyHessian(guesses, products);
     Eigen::MatrixXd guess(Z.rows(), m), H_guess(Z.rows(), m);
+    using Columns = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+    const Index rows = Z.rows();
     for (Index j = 0; j < m; ++j) {
-      Eigen::MatrixXd G(Z.rows(), basis), HG(Z.rows(), basis);
-      for (int b = 0; b < basis; ++b) {
-        G.col(b) = guesses.col(b * m + j);
-        HG.col(b) = products.col(b * m + j);
-      }
+      // Column j of every basis Jacobian (and its product with H), in place: m columns apart.
+      const Columns G(guesses.data() + j * rows, rows, basis, Eigen::OuterStride<>(m * rows));
+      const Columns HG(products.data() + j * rows, rows, basis, Eigen::OuterStride<>(m * rows));
       // A last Jacobian that already meets the tolerance (the same state again) is kept as
       // it is, so that repeated calls at one state give the same Jacobian to the bit.
       const double b_norm = hessian.B.col(j).norm();

@@ -47,12 +47,7 @@ void tetHessianBlocks(ConstraintGroup& g, const Eigen::MatrixXd& X,
     }
     computeTetStretches(path, stretch);
     VolumeSpectrum3Batch spectrum;  // as Kernel::volume and spectralDerivative
-    spectrum.lo = g.range_min;
-    spectrum.hi = g.range_max;
-    for (int l = 0; l < lanes; ++l)
-      for (int k = 0; k < 3; ++k)
-        spectrum.s[k][l] = stretch.needs_svd[l] ? stretch.svd[l].s(k) : 1.0;
-    volumeSpectrum3Batch(path, lanes, spectrum);
+    projectStretchSpectrum(path, stretch, g.range_min, g.range_max, spectrum);
     for (int l = 0; l < lanes; ++l) {
       const Mat3& F = stretch.F[l];
       const bool spectral = stretch.needs_svd[l];

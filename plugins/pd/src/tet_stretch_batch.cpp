@@ -73,4 +73,14 @@ void computeTetStretches(SimdPath path, TetStretchBatch& b) {
   }
 }
 
+void projectStretchSpectrum(SimdPath path, const TetStretchBatch& stretches, double lo, double hi,
+                            VolumeSpectrum3Batch& spectrum) {
+  spectrum.lo = lo;
+  spectrum.hi = hi;
+  for (int l = 0; l < stretches.lanes; ++l)
+    for (int k = 0; k < 3; ++k)
+      spectrum.s[k][l] = stretches.needs_svd[l] ? stretches.svd[l].s(k) : 1.0;
+  volumeSpectrum3Batch(path, stretches.lanes, spectrum);
+}
+
 }  // namespace softafford::pd

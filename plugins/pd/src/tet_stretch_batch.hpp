@@ -4,6 +4,7 @@
 #pragma once
 
 #include "batched_eigen3.hpp"
+#include "batched_volume_spectrum3.hpp"
 #include "rotation_kernels.hpp"
 
 namespace softafford::pd {
@@ -21,5 +22,10 @@ struct TetStretchBatch {
 
 /// Fills R and svd of the lanes that need them, on `path` (not SimdPath::Off).
 void computeTetStretches(SimdPath path, TetStretchBatch& batch);
+
+/// The volume projection (range [lo, hi]) of the singular values of `stretches` (after
+/// computeTetStretches), on `path`: lanes without an SVD get the rest state's s = 1.
+void projectStretchSpectrum(SimdPath path, const TetStretchBatch& stretches, double lo, double hi,
+                            VolumeSpectrum3Batch& spectrum);
 
 }  // namespace softafford::pd
