@@ -5,6 +5,7 @@
 set(SOFTAFFORD_YAML_SOURCES
     ${CMAKE_CURRENT_SOURCE_DIR}/src/yaml_document.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/yaml_emit.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/yaml_escapes.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/yaml_override.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/yaml_value.cpp)
 add_library(softafford_yaml STATIC ${SOFTAFFORD_YAML_SOURCES})

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 #include "yaml_value.hpp"
 
@@ -18,6 +19,9 @@ bool isPlainSafeChar(char c, bool first) {
 /// True if `s` can be written unquoted and still reads back as this exact string.
 bool plainSafe(const std::string& s) {
   if (s.empty() || s.back() == ' ') return false;
+  // "---" and "..." at the start of a line are document markers (a plain "... a" key would end
+  // the document).
+  if (s.rfind("---", 0) == 0 || s.rfind("...", 0) == 0) return false;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (!isPlainSafeChar(s[i], i == 0)) return false;
   try {
@@ -27,11 +31,33 @@ bool plainSafe(const std::string& s) {
   }
 }
 
+/// A code point that a reader may take for a line break or a byte-order mark (U+0085, U+2028,
+/// U+2029, U+FEFF): written as its \u escape.
+struct SpecialCodePoint {
+  const char* utf8;
+  const char* escape;
+};
+constexpr SpecialCodePoint kSpecialCodePoints[] = {{"\xc2\x85", "\\u0085"},
+                                                   {"\xe2\x80\xa8", "\\u2028"},
+                                                   {"\xe2\x80\xa9", "\\u2029"},
+                                                   {"\xef\xbb\xbf", "\\ufeff"}};
+
+/// The special code point starting at s[i], if any.
+const SpecialCodePoint* specialCodePointAt(const std::string& s, std::size_t i) {
+  for (const SpecialCodePoint& special : kSpecialCodePoints)
+    if (s.compare(i, std::strlen(special.utf8), special.utf8) == 0) return &special;
+  return nullptr;
+}
+
 std::string quotedText(const std::string& s) {
   std::string out = "\"";
-  for (char c : s) {
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
     const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
+    if (const SpecialCodePoint* special = specialCodePointAt(s, i)) {
+      out += special->escape;
+      i += std::strlen(special->utf8) - 1;
+    } else if (c == '"' || c == '\\') {
       out += '\\';
       out += c;
     } else if (c == '\n') {

@@ -2,6 +2,7 @@
 #include "yaml_value.hpp"
 
 #include "yaml_document.hpp"
+#include "yaml_escapes.hpp"
 #include "yaml_syntax_only.hpp"
 
 #include <yaml-cpp/eventhandler.h>
@@ -212,7 +213,8 @@ class ValueBuilder : public YAML::EventHandler {
   }
 
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
-                const std::string& text) override {
+                const std::string& parsed) override {
+    const std::string text = repairYamlCppEscapes(parsed);
     if (expectingKey()) {
       if (anchor != YAML::NullAnchor)
         anchors_.insert_or_assign(anchor,

@@ -1,5 +1,7 @@
 #include "softafford/value.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -40,6 +42,16 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
+/// A map key as a message shows it: as written when it is a plain name, else quoted (so that a
+/// key holding a line break or a control character cannot break a diagnostic's line).
+std::string keyText(const std::string& key) {
+  const bool plain = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u >= 0x80 || std::isalnum(u) || c == '_' || c == '-' || c == '.' || c == '/';
+  });
+  return plain ? key : quoted(key);
+}
+
 constexpr std::size_t kDescribeLimit = 60;
 
 std::string describeLimited(const Value& v, std::size_t limit);
@@ -57,7 +69,7 @@ std::string describeItems(const Value& v, std::size_t limit) {
       out += describeLimited(v.asList()[i], limit - out.size());
     } else {
       const auto& [key, child] = v.asMap()[i];
-      out += key + ": ";
+      out += keyText(key) + ": ";
       out += out.size() >= limit ? std::string("...") : describeLimited(child, limit - out.size());
     }
   }

@@ -9,6 +9,7 @@
 #include "yaml_value.hpp"
 
 #include "config_error_of.hpp"
+#include "same_value.hpp"
 
 namespace softafford::core {
 namespace {
@@ -102,43 +103,6 @@ TEST(Override, MalformedAssignments) {
 }
 
 /// Deep equality including the exact bits of reals (NaN equals NaN, -0 differs from 0).
-void expectSame(const Value& a, const Value& b, const std::string& where) {
-  ASSERT_EQ(a.type(), b.type()) << where;
-  switch (a.type()) {
-    case Value::Type::Null:
-      return;
-    case Value::Type::Bool:
-      EXPECT_EQ(a.asBool(), b.asBool()) << where;
-      return;
-    case Value::Type::Int:
-      EXPECT_EQ(a.asInt(), b.asInt()) << where;
-      return;
-    case Value::Type::Real:
-      if (std::isnan(a.asReal())) {
-        EXPECT_TRUE(std::isnan(b.asReal())) << where;
-      } else {
-        EXPECT_EQ(a.asReal(), b.asReal()) << where;
-        EXPECT_EQ(std::signbit(a.asReal()), std::signbit(b.asReal())) << where;
-      }
-      return;
-    case Value::Type::String:
-      EXPECT_EQ(a.asString(), b.asString()) << where;
-      return;
-    case Value::Type::List:
-      ASSERT_EQ(a.asList().size(), b.asList().size()) << where;
-      for (std::size_t i = 0; i < a.asList().size(); ++i)
-        expectSame(a.asList()[i], b.asList()[i], where + "[" + std::to_string(i) + "]");
-      return;
-    case Value::Type::Map:
-      ASSERT_EQ(a.asMap().size(), b.asMap().size()) << where;
-      for (std::size_t i = 0; i < a.asMap().size(); ++i) {
-        EXPECT_EQ(a.asMap()[i].first, b.asMap()[i].first) << where;
-        expectSame(a.asMap()[i].second, b.asMap()[i].second, where + "." + a.asMap()[i].first);
-      }
-      return;
-  }
-}
-
 TEST(ToYaml, RoundTripsEveryKindOfValue) {
   const double inf = std::numeric_limits<double>::infinity();
   Value root = Value::map({
@@ -170,7 +134,7 @@ TEST(ToYaml, RoundTripsEveryKindOfValue) {
   const std::string text = toYaml(root);
   Value back;
   ASSERT_NO_THROW(back = parseYamlString(text, "resolved.yaml")) << text;
-  expectSame(root, back, "root");
+  EXPECT_TRUE(config_test::sameValue(root, back)) << text;
   EXPECT_EQ(toYaml(back), text);  // stable
   EXPECT_NE(text.find("- plugin: distance\n    markers: [3, 4]\n"), std::string::npos) << text;
   EXPECT_NE(text.find("[0.1, 0.3333333333333333, 1e-300,"), std::string::npos) << text;
@@ -179,7 +143,7 @@ TEST(ToYaml, RoundTripsEveryKindOfValue) {
 TEST(ToYaml, ParsedFileRoundTrips) {
   const Value root = sample();
   const Value back = parseYamlString(toYaml(root), "again.yaml");
-  expectSame(root, back, "root");
+  EXPECT_TRUE(config_test::sameValue(root, back));
   EXPECT_EQ(toYaml(root),
             "model:\n  plugin: pd\n  youngs_modulus: 10000.0\n  mesh:\n    size: [0.1, 0.2]\n"
             "features:\n  - plugin: distance\n    markers: [3, 4]\n  - plugin: angle\n");
