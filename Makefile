@@ -5,7 +5,7 @@ BUILD_DIR ?= build
 DEMO_CONFIG ?= configs/paper/pretension_mpc.yaml
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test test-asan demo bench format clean
+.PHONY: all deps configure build test test-asan fuzz demo bench format clean
 
 all: build
 
@@ -18,10 +18,12 @@ configure: deps
 build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# FUZZ_SECONDS per fuzz target (scripts/fuzz: a clang + libFuzzer build of tests/fuzz and of the
-# QTM and RTDE packet parsers, about 1.5 min to build and 5 x FUZZ_SECONDS to run);
-# FUZZ_SECONDS=0 skips it.
-FUZZ_SECONDS ?= 25
+# FUZZ_RUNS inputs per fuzz target from the fixed seed FUZZ_SEED (scripts/fuzz: a clang +
+# libFuzzer build of tests/fuzz and of the QTM and RTDE packet parsers, about 1.5 min to build;
+# it replays each committed corpus, then searches from it: the same commit, the same figures
+# and verdict); FUZZ_RUNS=0 skips it. `make fuzz` is the longer random search instead.
+FUZZ_RUNS ?= 40000
+FUZZ_SEED ?= 1
 # HW_ASAN=1: the hardware plugins' parser and driver tests (qualisys, ur) also run under
 # AddressSanitizer + UBSan in a small instrumented build of just them
 # (scripts/test-hardware-asan, build-asan-hw/); HW_ASAN=0 skips it.
@@ -29,7 +31,13 @@ HW_ASAN ?= 1
 test: build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 600
 	@if [ "$(HW_ASAN)" != 0 ]; then ./scripts/test-hardware-asan; fi
-	@if [ "$(FUZZ_SECONDS)" != 0 ]; then ./scripts/fuzz $(FUZZ_SECONDS); fi
+	@if [ "$(FUZZ_RUNS)" != 0 ]; then FUZZ_RUNS=$(FUZZ_RUNS) FUZZ_SEED=$(FUZZ_SEED) ./scripts/fuzz; fi
+
+# A random search of FUZZ_SECONDS per target (time-based seeds, corpus kept in build-fuzz/corpus
+# between runs): not part of `make test`, whose verdict must not depend on chance.
+FUZZ_SECONDS ?= 300
+fuzz: deps
+	./scripts/fuzz --random $(FUZZ_SECONDS)
 
 # The same tests under AddressSanitizer + UndefinedBehaviorSanitizer (preset `asan`). Not
 # part of `make test` (a second full build does not fit CI's budget on 2 cores); `make test`
