@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <vector>
 
 #include "check_model.hpp"
 #include "command_support.hpp"
@@ -31,6 +33,10 @@ constexpr const char* kHelp =
     "driven to equilibrium by the same displacement of the contacts (default [0.025, 0, 0] m);\n"
     "per-node NMSE in DIR/nmse.csv, nmse_mean/nmse_max in check.json (normalised by the mean\n"
     "squared reference displacement over the non-fixed nodes).\n"
+    "With `contacts: auto` the contacts checked are those the affordance ranking picks (as\n"
+    "`run` does; printed). A pipeline without a `model:` (e.g. a model-free controller) gets\n"
+    "its world's model checked (world.model, contacts resolved to its nearest nodes; printed).\n"
+    "Prints the verdict and its figures; the whole report is DIR/check.json.\n"
     "Exit status 0 when every check passed its bound, 1 otherwise (FAILED: a derivative is\n"
     "wrong; inconclusive: the reference did not converge), 2 config error.\n";
 
@@ -62,6 +68,75 @@ void printMode(const char* name, const core::ModeCheckResult& m) {
         m.pipeline.map_derivative_gap);
 }
 
+std::string nodeListText(const NodeList& nodes) {
+  std::string text = "[";
+  for (std::size_t k = 0; k < nodes.size(); ++k)
+    text += (k > 0 ? ", " : "") + std::to_string(nodes[k]);
+  return text + "]";
+}
+
+/// The model section check-model checks, and how its contacts are found.
+struct ModelUnderCheck {
+  const Value* section = nullptr;
+  std::string source;  ///< "model" or "world.model"
+  /// The contacts chosen at build time (`contacts: auto`), or the world's contact points
+  /// (d*l, m) for the world's model; both empty: the pipeline's `contacts:` as written.
+  std::optional<NodeList> chosen_nodes;
+  Vector contact_points;
+};
+
+/// The pipeline's `model:` (with `contacts: auto`, built as `run` builds it so that the
+/// ranking picks the contacts), or without one the world's `model:`. Throws ConfigError.
+ModelUnderCheck modelUnderCheck(const core::PipelineConfig& config,
+                                core::PluginRegistry& registry) {
+  const Value& root = config.root;
+  ModelUnderCheck m;
+  const Value* world = root.find("world");
+  if (root.has("model")) {
+    m.section = &root.at("model");
+    m.source = "model";
+    if (!core::isAutoContacts(root)) return m;
+  } else if (world && world->has("model")) {
+    m.section = &world->at("model");
+    m.source = "world.model";
+  } else {
+    throw root.error(
+        "check-model needs a `model:` section, or a `world:` with a `model:` to check instead",
+        "pipeline");
+  }
+  const auto pipeline = core::buildPipeline(config, registry);
+  if (root.has("model")) {
+    m.chosen_nodes = pipeline->contact_nodes;
+  } else {
+    m.contact_points = pipeline->contact_rest;
+  }
+  return m;
+}
+
+/// The contacts of the model under check, with a line saying where they came from.
+NodeList contactNodes(const ModelUnderCheck& m, const DeformationModel& model, const Value& root) {
+  if (m.chosen_nodes) {
+    std::printf("check-model: contacts: auto -> %s (the affordance ranking's best combination)\n",
+                nodeListText(*m.chosen_nodes).c_str());
+    return *m.chosen_nodes;
+  }
+  if (m.contact_points.size() == 0) return core::resolveContactNodes(model, root.at("contacts"));
+  const int d = model.dimension();
+  std::vector<Value> points;
+  for (int k = 0; k < m.contact_points.size() / d; ++k)
+    points.push_back(Value::map(
+        {{"position", Value::reals(std::vector<double>(m.contact_points.data() + d * k,
+                                                       m.contact_points.data() + d * (k + 1)))}},
+        root.at("contacts").location()));
+  const NodeList nodes = core::resolveContactNodes(
+      model, Value::list(std::move(points), root.at("contacts").location()));
+  std::printf(
+      "check-model: the pipeline has no `model:`: checking the world's (world.model), "
+      "contacts at its nodes %s\n",
+      nodeListText(nodes).c_str());
+  return nodes;
+}
+
 }  // namespace
 
 int commandCheckModel(int argc, char** argv) {
@@ -77,16 +152,16 @@ int commandCheckModel(int argc, char** argv) {
     core::PipelineConfig config =
         core::loadPipelineConfig(args.positional[0], args.overrides, registry);
     const Value& root = config.root;
-    if (!root.has("model")) throw root.error("check-model needs a `model:` section", "pipeline");
     registry.context().dt = root.getReal("dt");
     registry.context().dt_entry = root.at("dt");
     registry.context().seed = static_cast<std::uint64_t>(root.getInt("seed"));
     registry.context().config_dir = config.base_dir;
-    auto model = registry.create<DeformationModel>(root.at("model"), PluginKind::DeformationModel);
-    model->setContacts(core::resolveContactNodes(*model, root.at("contacts")));
+    const ModelUnderCheck under_check = modelUnderCheck(config, registry);
+    const Value& section = *under_check.section;
+    auto model = registry.create<DeformationModel>(section, PluginKind::DeformationModel);
+    model->setContacts(contactNodes(under_check, *model, root));
     // The reference: a second instance from the same section (checkModel converges it).
-    auto reference =
-        registry.create<DeformationModel>(root.at("model"), PluginKind::DeformationModel);
+    auto reference = registry.create<DeformationModel>(section, PluginKind::DeformationModel);
 
     core::CheckModelOptions options;
     options.seed = registry.context().seed;
@@ -99,19 +174,20 @@ int commandCheckModel(int argc, char** argv) {
     if (args.against) {
       core::JsonWriter extra;
       extra.beginObject();
-      against_converged = compareAgainst(registry, root.at("model"), *model, *args.against,
-                                         args.displacement, dir, extra);
+      against_converged =
+          compareAgainst(registry, section, *model, *args.against, args.displacement, dir, extra);
       extra.endObject();
       json = mergeJsonObjects(json, extra.str());
     }
     std::ofstream(std::filesystem::path(dir) / "check.json") << json << "\n";
-    std::printf("%s\n", json.c_str());
     const bool passed = report.passed();
     std::printf("check-model: reference %s\n",
                 report.reference_solver.empty() ? "the model as configured (no converging solver)"
                                                 : report.reference_solver.c_str());
     printMode("step", report.step);
     printMode("static", report.statics);
+    std::printf("  model  %d nodes, %d elements, %s\n", report.nodes, report.elements,
+                under_check.source.c_str());
     std::printf("check-model: %s (outputs in %s)\n", report.verdict().c_str(), dir.c_str());
     if (!against_converged)
       std::printf("check-model: a solve of the comparison did not converge\n");

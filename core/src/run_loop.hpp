@@ -49,6 +49,7 @@ struct RunResult {
   /// Model steps that failed to reach their solver's tolerance (a warning), and those that
   /// used the fixed iteration budget the configuration chose (SolveReport::fixed_budget).
   int unconverged_model_steps = 0;
+  int unconverged_world_steps = 0;  ///< the world's substeps that did not converge
   int model_steps_at_fixed_budget = 0;
   double loop_rate_hz = 0.0;
   std::vector<std::pair<std::string, TimingStats>> timing_ms;

@@ -123,6 +123,7 @@ std::string summaryJson(const Pipeline& p, const RunResult& r) {
   json.field("deadline_overruns", r.deadline_overruns);
   json.field("clamped_actions", r.clamped_actions);
   json.field("unconverged_model_steps", r.unconverged_model_steps);
+  json.field("unconverged_world_steps", r.unconverged_world_steps);
   json.field("model_steps_at_fixed_budget", r.model_steps_at_fixed_budget);
   json.field("exit_status", r.exitStatus());
   json.endObject();

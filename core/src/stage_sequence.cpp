@@ -141,6 +141,7 @@ void StageSequence::finish() {
   RunResult& r = result_;
   r.model_steps_at_fixed_budget = model_.fixedBudgetSteps();
   r.unconverged_model_steps = model_.unconvergedSteps();
+  r.unconverged_world_steps = p_.world ? p_.world->unconvergedSteps() : 0;
   r.max_strain = world_.maxStrain();
   r.final_total_strain = world_.finalTotalStrain();
   r.final_loss = features_.values().loss;

@@ -98,3 +98,10 @@ regression_case(merge_keys_located 2
 add_test(NAME regression.many_keys
          COMMAND "${cases}/many_keys.sh" $<TARGET_FILE:softafford> 100000)
 set_tests_properties(regression.many_keys PROPERTIES TIMEOUT 120)
+
+# check-model on a pipeline with neither a `model:` nor a world's `model:` (the test world has
+# none): a located configuration error, not a crash.
+regression_case(check_model_without_any_model 2
+                "check-model needs a `model:` section, or a `world:` with a `model:`"
+                check-model "${PROJECT_SOURCE_DIR}/tests/runtime/configs/toy_model_free.yaml"
+                --plugin-path "${CMAKE_BINARY_DIR}/test-plugins" --out @OUT@)

@@ -254,7 +254,9 @@ void SimTissueWorld::advanceTo(double t) {
                                std::to_string(report.iterations) + " iterations, residual " +
                                std::to_string(report.residual) + "): " + report.message;
       if (options_.fail_on_unconverged) throw RuntimeFault("sim_tissue: " + what);
-      if (unconverged_steps_ == 1) logger_->warn(name_, what + " (further ones are counted)");
+      if (unconverged_steps_ == 1)
+        logger_->warn(
+            name_, what + " (further ones are counted in summary.json: unconverged_world_steps)");
     }
     if (model_->markerCount() > 0) stream_->record(sim_time_, model_->markerPositions());
   }

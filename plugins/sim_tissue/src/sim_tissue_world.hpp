@@ -86,7 +86,7 @@ class SimTissueWorld : public SimulatedWorld {
   /// Simulation time reached (s), and model steps taken so far.
   double simulationTime() const { return sim_time_; }
   int stepsTaken() const { return steps_taken_; }
-  int unconvergedSteps() const { return unconverged_steps_; }
+  int unconvergedSteps() const override { return unconverged_steps_; }
   /// Model steps per control period.
   int substepsPerPeriod() const { return substeps_; }
 

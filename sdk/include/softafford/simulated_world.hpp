@@ -30,6 +30,9 @@ class SimulatedWorld : public SensorSource, public Actuator {
   /// True marker positions now (d*e, m, world frame, pipeline order): without the sensor's
   /// noise, latency or dropouts. nullopt if the world does not know them.
   virtual std::optional<Vector> trueMarkerPositions() const { return std::nullopt; }
+  /// How many of the world's own solver steps (substeps) so far did not reach their tolerance
+  /// (a chosen fixed iteration budget is no failure): summary.json `unconverged_world_steps`.
+  virtual int unconvergedSteps() const { return 0; }
   /// Writes visualisation frames (VTK .vtu, plus a .pvd series index) into `directory` for
   /// control step `step` at time `t`; `marker_targets` (d*e, m) may be empty. Optional.
   virtual void writeFrame(const std::string& directory, int step, double t,

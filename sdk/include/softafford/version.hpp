@@ -21,7 +21,8 @@
 // 6: DeformationModel::providesContactJacobians() and contactJacobians() (optional);
 //    ControlLimits::action_sets.
 // 7: AffordanceMetric::manipulabilitySets() (optional; manipulability_sets.hpp).
-#define SOFTAFFORD_ABI_VERSION 7
+// 8: SimulatedWorld::unconvergedSteps().
+#define SOFTAFFORD_ABI_VERSION 8
 #endif
 
 #define SOFTAFFORD_STRINGIFY_DETAIL(x) #x
