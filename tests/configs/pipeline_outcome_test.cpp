@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "cli_runner.hpp"
 
@@ -18,10 +19,13 @@ struct Outcome {
   YAML::Node summary;
 };
 
-Outcome runToTheEnd(const std::string& config) {
+Outcome runToTheEnd(const std::string& config, const std::vector<std::string>& extra = {}) {
   Outcome r;
   const std::string dir = test::freshDir("outcome");
-  r.cli = test::runCli({"run", std::string(PROJECT_CONFIG_DIR) + "/" + config, "--out", dir}, 900);
+  std::vector<std::string> args = {"run", std::string(PROJECT_CONFIG_DIR) + "/" + config, "--out",
+                                   dir};
+  args.insert(args.end(), extra.begin(), extra.end());
+  r.cli = test::runCli(args, 900);
   r.summary = test::readJson(dir + "/summary.json");
   std::printf("%s\n", r.cli.out.c_str());
   return r;
@@ -51,6 +55,23 @@ TEST(PretensionJt, AchievesTheTaskWithItsMeasuredFigures) {
   EXPECT_LT(worst, 1e-4);
   // Largest area ratio (near the tools): measured 1.8742; bound +-0.02.
   EXPECT_NEAR(at(r.summary, "max_strain"), 1.874, 0.02);
+}
+
+// The world's solver failures are counted in summary.json (the warning says so): with one
+// Newton iteration to 1e-14 m every substep fails (4 control steps x 5 substeps = 20); as
+// configured (20 iterations to 1e-9 m) none does. Four steps do not achieve the task (exit 1).
+TEST(WorldSolver, UnconvergedSubstepsAreCountedInTheSummary) {
+  const std::vector<std::string> short_run = {"--set", "max_steps=4"};
+  const Outcome as_configured = runToTheEnd("paper/strain_limit_adaptive.yaml", short_run);
+  ASSERT_EQ(as_configured.cli.status, 1) << as_configured.cli.err;
+  EXPECT_EQ(as_configured.summary["unconverged_world_steps"].as<int>(), 0);
+  std::vector<std::string> failing = short_run;
+  failing.insert(failing.end(), {"--set", "world.model.step.iterations=1", "--set",
+                                 "world.model.step.tolerance=1e-14"});
+  const Outcome r = runToTheEnd("paper/strain_limit_adaptive.yaml", failing);
+  ASSERT_EQ(r.cli.status, 1) << r.cli.err;
+  EXPECT_EQ(r.summary["unconverged_world_steps"].as<int>(), 20);
+  EXPECT_NE(r.cli.err.find("unconverged_world_steps"), std::string::npos) << r.cli.err;
 }
 
 TEST(LiverRetraction, AchievesTheTaskWithItsMeasuredFigures) {

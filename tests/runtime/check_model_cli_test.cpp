@@ -251,6 +251,43 @@ TEST(CheckModelCli, AWrongJacobianFails) {
   EXPECT_NE(c.cli.out.find("check-model: FAILED"), std::string::npos) << c.cli.out;
 }
 
+// `contacts: auto`: the model is checked at the contacts the affordance ranking picks (as
+// `run` builds the pipeline: 113/115, the best pair of the file's header), and check-model
+// says which. The model is pretension_mpc's (121 nodes). Measured: J vs FD step 8.5e-9,
+// static 7.6e-9; bound 1e-7 as PretensionAsConfigured's.
+TEST(CheckModelCli, AnAffordancePipelineIsCheckedAtTheRankingsContacts) {
+  const Checked c = checkModel(std::string(PROJECT_CONFIG_DIR) + "/paper/affordance_83_93.yaml");
+  ASSERT_EQ(c.cli.status, 0) << c.cli.out << c.cli.err;
+  EXPECT_NE(c.cli.out.find("contacts: auto -> [113, 115]"), std::string::npos) << c.cli.out;
+  ASSERT_TRUE(c.json.IsMap());
+  EXPECT_EQ(c.json["verdict"].as<std::string>(), "passed");
+  EXPECT_EQ(c.json["contacts"].as<int>(), 2);
+  EXPECT_EQ(c.json["nodes"].as<int>(), 121);
+  EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 1e-7);
+}
+
+// Without a `model:` (a model-free controller) the world's model is checked, and said so:
+// strain_limit_adaptive.yaml's plant (441 nodes, Newton to 1e-9 m).
+TEST(CheckModelCli, WithoutAModelTheWorldsModelIsChecked) {
+  const Checked c =
+      checkModel(std::string(PROJECT_CONFIG_DIR) + "/paper/strain_limit_adaptive.yaml");
+  ASSERT_EQ(c.cli.status, 0) << c.cli.out << c.cli.err;
+  EXPECT_NE(c.cli.out.find("checking the world's (world.model)"), std::string::npos) << c.cli.out;
+  ASSERT_TRUE(c.json.IsMap());
+  EXPECT_EQ(c.json["verdict"].as<std::string>(), "passed");
+  EXPECT_EQ(c.json["nodes"].as<int>(), 441);
+  EXPECT_EQ(c.json["contacts"].as<int>(), 2);
+}
+
+// The terminal gets the verdict and its figures; the JSON stays in check.json.
+TEST(CheckModelCli, PrintsTheVerdictNotTheJson) {
+  const Checked c = checkModel(std::string(TEST_CONFIG_DIR) + "/toy_model_based.yaml", toyArgs(0));
+  ASSERT_EQ(c.cli.status, 0) << c.cli.out << c.cli.err;
+  EXPECT_EQ(c.cli.out.find('{'), std::string::npos) << c.cli.out;
+  EXPECT_NE(c.cli.out.find("check-model: passed"), std::string::npos) << c.cli.out;
+  EXPECT_NE(c.cli.out.find("J vs FD"), std::string::npos) << c.cli.out;
+}
+
 // The top-level `model:` section of a pipeline file, as written (empty without one).
 std::string modelSection(const fs::path& path) {
   std::ifstream in(path);
