@@ -9,6 +9,7 @@ add_library(softafford_pd_impl STATIC
   src/tet_hessian_blocks.cpp
   src/tet_stretch_batch.cpp
   src/triangular_solve.cpp
+  src/volume_spectrum.cpp
   src/cholmod_factor.cpp
   src/hessian_preconditioner.cpp
   src/constraint_group.cpp

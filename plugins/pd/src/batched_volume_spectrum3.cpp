@@ -19,7 +19,7 @@ inline __attribute__((always_inline)) bool finite(double x) {
 }
 
 inline __attribute__((always_inline)) void spectrumLanes(int lanes, VolumeSpectrum3Batch& b) {
-  double s[3][L], c[L], lower[L], kappa[L], x[L], df[L], f[L], active[L];
+  double s[3][L], c[L], lower[L], kappa[L], x[L], df[L], f[L], active[L], exact[L];
   for (int l = lanes; l < L; ++l)  // unused lanes: the rest state, on the manifold at once
     b.s[0][l] = b.s[1][l] = b.s[2][l] = 1.0;
   SOFTAFFORD_LANES
@@ -33,7 +33,11 @@ inline __attribute__((always_inline)) void spectrumLanes(int lanes, VolumeSpectr
         1.0 / (s[0][l] * s[0][l]) + 1.0 / (s[1][l] * s[1][l]) + 1.0 / (s[2][l] * s[2][l]);
     const double k0 = (c[l] / (s[0][l] * s[1][l] * s[2][l]) - 1.0) / inverse_squares;
     kappa[l] = k0 <= lower[l] ? 0.5 * lower[l] : k0;
-    active[l] = l < lanes ? 1.0 : 0.0;
+    // As volumeSpectrum<3> (plusRootsAreExact): below half the product the plus roots may not
+    // be the closest point; those (rare) lanes get exactVolumeSpectrumLane after the loops.
+    const bool plus = c[l] >= 0.5 * (s[0][l] * s[1][l] * s[2][l]);
+    exact[l] = l < lanes && !plus ? 1.0 : 0.0;
+    active[l] = l < lanes && plus ? 1.0 : 0.0;
   }
   for (int it = 0; it < 60; ++it) {
     SOFTAFFORD_LANES
@@ -92,6 +96,8 @@ inline __attribute__((always_inline)) void spectrumLanes(int lanes, VolumeSpectr
       b.canti[k][l] = (h[i] + h[j]) / (std::abs(ssum) > 1e-12 ? ssum : 1e-12);
     }
   }
+  for (int l = 0; l < lanes; ++l)
+    if (exact[l] != 0.0) exactVolumeSpectrumLane(b, l, c[l]);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "rotation_kernels.hpp"
 #include "tet_hessian_blocks.hpp"
 #include "tet_stretch_batch.hpp"
+#include "volume_spectrum.hpp"
 
 namespace softafford::pd {
 
@@ -26,95 +27,9 @@ constexpr int kParallelMinimum = 2048;
 // microseconds), so a smaller batch already pays for a parallel region.
 constexpr int kParallelColourMinimum = 64;
 
-// ---- volume projection in singular-value space -------------------------------------------
-
-// log(1 + x): near the root of the Newton iteration below its argument is within 1e-3 of 1,
-// where five terms of the series are exact to |x|^6 / 6 < 2e-19 (below the round-off of x)
-// and much cheaper than std::log.
-inline double log1pNear0(double x) {
-  if (std::abs(x) >= 1e-3) return std::log1p(x);
-  return x * (1.0 - x * (0.5 - x * (1.0 / 3.0 - x * (0.25 - 0.2 * x))));
-}
-
-// The closest sigma' to s (all s > 0) with prod sigma' = c: sigma'_i = (s_i + r_i)/2 with
-// r_i = sqrt(s_i^2 + 4 kappa), kappa solving sum log sigma'_i = log c (increasing, concave).
-template <int K>
-double solveKappa(const Eigen::Matrix<double, K, 1>& s, double c) {
-  const double lower = -0.25 * s.cwiseAbs2().minCoeff();
-  // First-order guess: sigma'_i ~ s_i + kappa / s_i.
-  double kappa = (c / s.prod() - 1.0) / s.cwiseAbs2().cwiseInverse().sum();
-  if (kappa <= lower) kappa = 0.5 * lower;
-  for (int it = 0; it < 60; ++it) {
-    double product = 1.0, df = 0.0;
-    for (int k = 0; k < K; ++k) {
-      const double r = std::sqrt(std::max(s(k) * s(k) + 4.0 * kappa, 0.0));
-      const double phi = 0.5 * (s(k) + r);
-      product *= phi;
-      df += 1.0 / (r * phi);
-    }
-    const double f = log1pNear0(product / c - 1.0);
-    if (!std::isfinite(f) || !std::isfinite(df) || df <= 0.0) break;
-    if (std::abs(f) <= 1e-15) break;
-    double next = kappa - f / df;
-    if (next <= lower) next = 0.5 * (kappa + lower);
-    const double change = std::abs(next - kappa);
-    kappa = next;
-    if (change <= 1e-15 * std::abs(kappa)) break;
-    // Quadratic convergence: from |f| <= 1e-8 this step leaves |f| near 1e-16, at round-off,
-    // so the check of one more evaluation is skipped (measured on 1e5 random 2x2 stretches
-    // in [0.05, 1.2]: the same worst |prod sigma' - c| of 1e-15, 3.1 instead of 3.9
-    // evaluations).
-    if (std::abs(f) <= 1e-8) break;
-  }
-  return kappa;
-}
-
-template <int K>
-struct VolumeSpectrum {
-  Eigen::Matrix<double, K, 1> s, h, r;
-  Eigen::Matrix<double, K, K> Jh;
-  bool active = false;
-};
-
-// Jh only if `derivative` (the local steps need h alone).
-template <int K>
-VolumeSpectrum<K> volumeSpectrum(const Eigen::Matrix<double, K, 1>& s_signed, double lo, double hi,
-                                 bool derivative) {
-  VolumeSpectrum<K> out;
-  out.s = s_signed;
-  const double p = s_signed.prod();
-  if (lo < hi && p >= lo && p <= hi) return out;
-  out.active = true;
-  const double c = std::clamp(p, lo, hi);
-  // Inverted or degenerate elements (p <= 0) are restored towards the positive sheet:
-  // the magnitudes are projected (not the exact closest point; see plugins/pd/README.md).
-  Eigen::Matrix<double, K, 1> s = s_signed.cwiseAbs().cwiseMax(1e-9);
-  out.s = s;
-  const double kappa = solveKappa<K>(s, c);
-  for (int k = 0; k < K; ++k) {
-    out.r(k) = std::sqrt(std::max(s(k) * s(k) + 4.0 * kappa, 1e-300));
-    out.h(k) = 0.5 * (s(k) + out.r(k));
-  }
-  if (!derivative) return out;
-  // Jh = d h / d s including the dependence of kappa on s.
-  Eigen::Matrix<double, K, 1> dphi_ds, dphi_dk;
-  double denom = 0.0;
-  for (int k = 0; k < K; ++k) {
-    dphi_ds(k) = 0.5 * (1.0 + s(k) / out.r(k));
-    dphi_dk(k) = 1.0 / out.r(k);
-    denom += dphi_dk(k) / out.h(k);
-  }
-  for (int i = 0; i < K; ++i)
-    for (int j = 0; j < K; ++j) {
-      const double dkappa_dsj = -(dphi_ds(j) / out.h(j)) / denom;
-      out.Jh(i, j) = (i == j ? dphi_ds(i) : 0.0) + dphi_dk(i) * dkappa_dsj;
-    }
-  return out;
-}
-
 // ---- the spectral derivative dP/dF of P(F) = U diag(h) V^T --------------------------------
 
-// csym(i,j) = (h_i - h_j)/(s_i - s_j) (written without cancellation for the volume map),
+// csym(i,j) = (h_i - h_j)/(s_i - s_j) (written without cancellation: pairSymmetric),
 // canti(i,j) = (h_i + h_j)/(s_i + s_j); thin (3x2) F adds the normal part h_j/s_j.
 template <int D, int K>
 Eigen::Matrix<double, D * K, D * K> spectralDerivative(const Eigen::Matrix<double, D, K>& U,
@@ -126,7 +41,7 @@ Eigen::Matrix<double, D * K, D * K> spectralDerivative(const Eigen::Matrix<doubl
   for (int i = 0; i < K; ++i)
     for (int j = 0; j < K; ++j) {
       if (i == j) continue;
-      csym(i, j) = 0.5 * (1.0 + (sp.s(i) + sp.s(j)) / (sp.r(i) + sp.r(j)));
+      csym(i, j) = pairSymmetric(sp.s(i), sp.s(j), sp.r(i), sp.r(j));
       const double ssum = sp.s(i) + sp.s(j);
       canti(i, j) = (sp.h(i) + sp.h(j)) / (std::abs(ssum) > 1e-12 ? ssum : 1e-12);
     }

@@ -1,5 +1,5 @@
 include(GoogleTest)
-foreach(name pd_kernels_test pd_jacobian_test pd_physics_test pd_settle_test pd_simd_test
+foreach(name pd_kernels_test pd_jacobian_test pd_physics_test pd_settle_test pd_simd_test pd_volume_spectrum_test
              pd_triangular_solve_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE softafford_pd_impl GTest::gtest_main)

@@ -4,7 +4,11 @@
 
 #include <random>
 
+#include <Eigen/SVD>
+
+#include "mesh_constraints.hpp"
 #include "pd_test_support.hpp"
+#include "volume_spectrum.hpp"
 
 namespace softafford::pd::test {
 namespace {
@@ -270,6 +274,82 @@ INSTANTIATE_TEST_SUITE_P(
     Meshes, PdJacobian, ::testing::Values(0, 1, 2), [](const ::testing::TestParamInfo<int>& info) {
       return std::string(info.param == 0 ? "Planar" : info.param == 1 ? "Tets" : "Surface");
     });
+
+// Each tet's volume branch at positions q: the coordinate on the minus root (-1: plus roots),
+// and how many tets past det F 3 are on plus roots and on a minus root.
+struct Branches {
+  std::vector<int> minus;
+  int past_three_plus = 0, past_three_minus = 0;
+};
+
+Branches volumeBranches(const Mesh& mesh, const MaterialSettings& material, const Vector& q) {
+  const ConstraintGroup g = buildMeshConstraints(mesh, material).groups.at(0);
+  Branches out;
+  for (int i = 0; i < g.count(); ++i) {
+    const Eigen::Map<const Eigen::Matrix<double, 4, 3>> G(g.gOf(i));
+    Eigen::Matrix<double, 4, 3> Xe;
+    for (int a = 0; a < 4; ++a) Xe.row(a) = q.segment<3>(3 * g.nodesOf(i)[a]).transpose();
+    const Eigen::Matrix3d F = Xe.transpose() * G;
+    const Eigen::Vector3d s = Eigen::JacobiSVD<Eigen::Matrix3d>(F).singularValues();
+    const int minus = volumeSpectrum<3>(s, 1.0, 1.0, false).minus;
+    out.minus.push_back(minus);
+    if (F.determinant() > 3.0) ++(minus >= 0 ? out.past_three_minus : out.past_three_plus);
+  }
+  return out;
+}
+
+// Tets driven past det F 3 (volume_spectrum.hpp's exact path): the box expanded about its
+// centre, free but for two contact nodes, one step from rest velocity. Stretched by (2.6,
+// 1.35, 1.25) the closest point collapses the smallest stretch (a minus root); by 1.6 in every
+// direction it is the uniform shrink (plus roots, the one KKT point). The derivative jumps
+// where the projection switches between the two; every difference point here has each
+// element on the branch it has at a0.
+TEST(PdJacobianStructure, StepModeMatchesFiniteDifferencesPastDetThree) {
+  const Case c = tets();
+  for (const Eigen::Vector3d& scale :
+       {Eigen::Vector3d(2.6, 1.35, 1.25), Eigen::Vector3d(1.6, 1.6, 1.6)}) {
+    PdSettings s = tightSettings();
+    s.material.youngs_modulus = 10.0;
+    auto model = std::make_unique<PdModel>(c.mesh, NodeList{}, s);
+    model->setContacts(c.contacts);
+    Vector q0 = c.mesh.rest;
+    for (int i = 0; i < c.mesh.nodeCount(); ++i)
+      q0.segment<3>(3 * i) =
+          (c.mesh.rest.segment<3>(3 * i) - Eigen::Vector3d(0.02, 0.01, 0.01)).cwiseProduct(scale);
+    const Vector v0 = Vector::Zero(q0.size());
+    const double eps = 1e-6;
+    const Matrix fd =
+        finiteDifferenceJacobian(*model, JacobianMode::Step, q0, v0, c.small_action, eps);
+    const Branches at = volumeBranches(c.mesh, s.material, model->positions());
+    int crossings = 0;
+    for (Index j = 0; j < c.small_action.size(); ++j)
+      for (double sign : {1.0, -1.0}) {
+        Vector a = c.small_action;
+        a(j) += sign * eps;
+        model->setState(q0, v0);
+        ASSERT_TRUE(model->step(a).converged);
+        crossings += volumeBranches(c.mesh, s.material, model->positions()).minus != at.minus;
+      }
+    model->setState(q0, v0);
+    ASSERT_TRUE(model->step(c.small_action).converged);
+    Matrix J;
+    const SolveReport r = model->jacobian(JacobianMode::Step, J);
+    ASSERT_TRUE(r.converged) << r.message;
+    const double error = maxRelativeColumnError(J, fd);
+    const bool isotropic = scale(0) == scale(1);
+    std::printf(
+        "scale %s: of %zu tets past det F 3 %d on plus roots, %d on a minus root; step "
+        "Jacobian against differences %.3e\n",
+        isotropic ? "isotropic" : "anisotropic", at.minus.size(), at.past_three_plus,
+        at.past_three_minus, error);
+    EXPECT_EQ(crossings, 0);
+    const int half = static_cast<int>(at.minus.size()) / 2;
+    EXPECT_GT(isotropic ? at.past_three_plus : at.past_three_minus, half);
+    // measured 6.2e-7 (minus roots), 4.1e-9 (plus roots); with one entry of dh/ds 10% off
+    // (tried by hand) 2e-3 and 4e-3
+    EXPECT_LE(error, 2e-6);
+  }
+}
 
 TEST(PdJacobianStructure, FixedRowsAreZeroAndContactRowsIdentity) {
   const Case c = square2d();

@@ -11,6 +11,7 @@
 #include "constraint_group.hpp"
 #include "mesh_constraints.hpp"
 #include "rotation_kernels.hpp"
+#include "volume_spectrum.hpp"
 
 namespace softafford::pd {
 namespace {
@@ -89,6 +90,48 @@ TEST(PdKernels, VolumeDerivativeMatchesFiniteDifferences) {
         EXPECT_LT(derivativeError(g, F), 1e-7)
             << s.d << "x" << s.K << " range [" << lo << ", " << hi << "] seed " << seed;
       }
+}
+
+// Past det F 3, below half the product (volume_spectrum.hpp's exact path): on the minus root
+// of the smallest singular value and on the plus roots, F = rotation diag(s) rotation, fused
+// and volume alone. The derivative jumps where the closest point switches roots; these
+// stretches are far from it (the plus-roots stretches have one KKT point).
+TEST(PdKernels, VolumeDerivativeMatchesFiniteDifferencesPastDetThree) {
+  struct Stretch {
+    int d, K;
+    Eigen::Vector3d s;
+    bool minus;
+  };
+  for (const Stretch& c :
+       {Stretch{2, 2, {4.0, 1.0, 0.0}, true}, Stretch{2, 2, {1.8, 1.78, 0.0}, false},
+        Stretch{3, 3, {3.0, 1.3, 1.2}, true}, Stretch{3, 3, {1.6, 1.55, 1.5}, false},
+        Stretch{3, 2, {4.0, 1.0, 0.0}, true}, Stretch{3, 2, {1.8, 1.78, 0.0}, false}}) {
+    const Eigen::MatrixXd Q = randomF(c.d, c.d, 0.0, 3);  // rotations
+    const Eigen::MatrixXd W = randomF(c.K, c.K, 0.0, 5);
+    Eigen::MatrixXd S = Eigen::MatrixXd::Zero(c.d, c.K);
+    for (int k = 0; k < c.K; ++k) S(k, k) = c.s(k);
+    const Eigen::MatrixXd F = Q * S * W;
+    const double det = c.s.head(c.K).prod();
+    ASSERT_GT(det, 3.0);
+    ASSERT_FALSE(plusRootsAreExact(det, 1.0));
+    if (c.K == 2)
+      EXPECT_EQ(volumeSpectrum<2>(c.s.head<2>(), 1.0, 1.0, false).minus >= 0, c.minus);
+    else
+      EXPECT_EQ(volumeSpectrum<3>(c.s, 1.0, 1.0, false).minus >= 0, c.minus);
+    ConstraintGroup volume = group(ProjectionKind::Volume, c.d, c.K);
+    ConstraintGroup fused = group(ProjectionKind::Rotation, c.d, c.K);
+    fused.weight = {3.0};
+    fused.volume_weight = {2.0};
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(projectOne(volume, 0, F, nullptr));
+    EXPECT_NEAR(svd.singularValues().prod(), 1.0, 1e-13);
+    for (const ConstraintGroup* g : {&volume, &fused}) {
+      const double error = derivativeError(*g, F);
+      std::printf("%dx%d s %s%s: %.2e\n", c.d, c.K, c.minus ? "minus" : "plus",
+                  g == &fused ? " fused" : "", error);
+      EXPECT_LT(error, 1e-7)  // measured <= 1.2e-9 (as the test above: bound 1e-7)
+          << c.d << "x" << c.K << " s " << c.s.transpose() << (g == &fused ? " fused" : "");
+    }
+  }
 }
 
 // A rotation group with a fused volume term (strain weight 1, volume weight 2): the one

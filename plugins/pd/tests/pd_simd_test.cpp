@@ -5,15 +5,18 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <vector>
 
 #include "batched_eigen3.hpp"
 #include "batched_polar3.hpp"
+#include "batched_volume_spectrum3.hpp"
 #include "constraint_group.hpp"
 #include "mesh_constraints.hpp"
 #include "rotation_kernels.hpp"
 #include "softafford/mesh_io.hpp"
+#include "volume_spectrum.hpp"
 
 namespace softafford::pd {
 namespace {
@@ -199,6 +202,54 @@ GroupOutput evaluate(ConstraintGroup& g, const Eigen::MatrixXd& X) {
     std::copy(Hv, Hv + block, out.H.begin() + static_cast<size_t>(i) * block);
   });
   return out;
+}
+
+// Each lane of the batched volume spectrum equals volumeSpectrum<3> (and spectralDerivative's
+// pair coefficients): random signed stretches up to det 10 (half of them below half the
+// product, where lanes take exactVolumeSpectrumLane), equality and band ranges, full and
+// partial batches.
+TEST(PdSimd, BatchedVolumeSpectrumEqualsTheScalarOneLaneByLane) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(std::log(0.05), std::log(5.0)), v(0.0, 1.0);
+  const int kPairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  for (SimdPath path : batchedPaths()) {
+    double worst = 0.0;
+    int exact_lanes = 0;
+    for (auto [lo, hi] : {std::pair{1.0, 1.0}, std::pair{0.9, 1.1}})
+      for (int batch_index = 0; batch_index < 400; ++batch_index) {
+        const int lanes = batch_index % 5 == 4 ? 3 : kSimdBatch;
+        VolumeSpectrum3Batch b;
+        b.lo = lo;
+        b.hi = hi;
+        Eigen::Vector3d s[kSimdBatch];
+        for (int l = 0; l < lanes; ++l) {
+          for (int k = 0; k < 3; ++k) s[l](k) = std::exp(u(rng));
+          if (v(rng) < 0.3) s[l](1) = s[l](0);
+          if (v(rng) < 0.1) s[l](2) = -s[l](2);  // inverted
+          for (int k = 0; k < 3; ++k) b.s[k][l] = s[l](k);
+        }
+        volumeSpectrum3Batch(path, lanes, b);
+        for (int l = 0; l < lanes; ++l) {
+          const VolumeSpectrum<3> want = volumeSpectrum<3>(s[l], lo, hi, true);
+          if (!want.active) continue;
+          exact_lanes += !plusRootsAreExact(want.s.prod(), std::clamp(s[l].prod(), lo, hi));
+          const double scale = want.Jh.cwiseAbs().maxCoeff() + want.h.cwiseAbs().maxCoeff();
+          for (int k = 0; k < 3; ++k) {
+            worst = std::max(worst, std::abs(b.h[k][l] - want.h(k)) / scale);
+            worst = std::max(worst, std::abs(b.r[k][l] - want.r(k)) / scale);
+            for (int j = 0; j < 3; ++j)
+              worst = std::max(worst, std::abs(b.Jh[k * 3 + j][l] - want.Jh(k, j)) / scale);
+            const int i = kPairs[k][0], j = kPairs[k][1];
+            const double csym = pairSymmetric(want.s(i), want.s(j), want.r(i), want.r(j));
+            worst = std::max(worst, std::abs(b.csym[k][l] - csym) / std::max(std::abs(csym), 1.0));
+          }
+        }
+      }
+    std::printf("%s: %d lanes below half the product, worst relative difference %.2e\n",
+                simdPathName(path), exact_lanes, worst);
+    EXPECT_GT(exact_lanes, 500) << simdPathName(path);
+    EXPECT_LT(worst, 1e-12) << simdPathName(path);  // measured
+  }
 }
 
 // Whole tet groups (strain + volume fused, as the plugin builds them; volume alone; strain
