@@ -22,8 +22,8 @@
 // in 2D; in 3D [t0, s_m / 3], kGrid cells on (s_m / 3, s_m / 2) and [s_m / 2, s_m], t0 = c /
 // prod_{j != m} s_j <= the first root (h_j <= s_j there). Of the increasing roots the one
 // nearest to s is taken. A cell holding two roots (c within a grid cell of a local extremum of
-// prod h) is missed; measured on random stretches against a brute-force search
-// (pd_kernels_test), none was.
+// prod h) would be missed; against a brute-force search on random stretches and on ones aimed
+// at that region (pd_volume_spectrum_test) none was.
 
 namespace softafford::pd {
 

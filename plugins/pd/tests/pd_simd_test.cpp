@@ -248,7 +248,7 @@ TEST(PdSimd, BatchedVolumeSpectrumEqualsTheScalarOneLaneByLane) {
     std::printf("%s: %d lanes below half the product, worst relative difference %.2e\n",
                 simdPathName(path), exact_lanes, worst);
     EXPECT_GT(exact_lanes, 500) << simdPathName(path);
-    EXPECT_LT(worst, 1e-12) << simdPathName(path);  // measured
+    EXPECT_LT(worst, 1e-12) << simdPathName(path);  // measured 0 (avx512: 1.1e-15)
   }
 }
 

@@ -131,31 +131,48 @@ TEST(PdVolumeSpectrum, ReachesTheConstraintForEveryStretchUpToDetTen) {
   reachesTheConstraint<3>(1000000);
 }
 
-template <int K>
-void closestPoint(int samples) {
-  std::mt19937_64 rng(10 + K);
-  double worst = 0.0;
+// Stretches of 3D's hard region: below half the product, the two smallest singular values in
+// (1.3, 3) apart by 0 to 100% (where prod h can fall along the KKT curve and two local minima
+// exist), the largest up to 4 times larger.
+Vec<3> foldStretch(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> v(0.0, 1.0);
+  for (;;) {
+    Vec<3> s = Vec<3>::Constant(1.3 * std::pow(3.0 / 1.3, v(rng)));
+    s(1) *= 1.0 + std::pow(10.0, -4.0 * v(rng)) * v(rng);
+    s(2) *= 1.0 + 3.0 * v(rng) * v(rng);
+    if (!plusRootsAreExact(s.prod(), 1.0)) return s;
+  }
+}
+
+// Worst (ours - brute force) / (1 + brute force) of the squared distances over `samples`
+// stretches from `next` (> 0: the search found a closer point of the constraint, c = 1).
+template <int K, class Next>
+double closestPoint(const char* what, int samples, Next&& next) {
+  double worst = -1.0;
   int below_half = 0;
   for (int n = 0; n < samples; ++n) {
-    const Vec<K> s = randomStretch<K>(rng);
-    const double c = 1.0;
-    const VolumeSpectrum<K> sp = volumeSpectrum<K>(s, c, c, false);
-    const double ours = (sp.h - s).squaredNorm(), brute = bruteForceDistance<K>(s, c);
-    below_half += !plusRootsAreExact(s.prod(), c);
-    // > 0: the search found a closer point of the constraint than the projection.
+    const Vec<K> s = next();
+    const VolumeSpectrum<K> sp = volumeSpectrum<K>(s, 1.0, 1.0, false);
+    const double ours = (sp.h - s).squaredNorm(), brute = bruteForceDistance<K>(s, 1.0);
+    below_half += !plusRootsAreExact(s.prod(), 1.0);
     worst = std::max(worst, (ours - brute) / (1.0 + brute));
   }
   std::printf(
-      "K=%d: %d stretches (%d below half the product): worst (ours - brute force) / (1 + "
-      "brute force) %.2e\n",
-      K, samples, below_half, worst);
-  EXPECT_LE(worst, 1e-12);  // measured 2D 6.5e-16, 3D 5.4e-16
-  EXPECT_GT(below_half, samples / 10);
+      "K=%d %s: %d stretches (%d below half the product): worst (ours - brute force) / "
+      "(1 + brute force) %.2e\n",
+      K, what, samples, below_half, worst);
+  EXPECT_GT(below_half, samples / 10) << what;
+  return worst;
 }
 
 TEST(PdVolumeSpectrum, IsTheClosestPointAgainstABruteForceSearch) {
-  closestPoint<2>(3000);
-  closestPoint<3>(3000);
+  std::mt19937_64 rng(12);
+  EXPECT_LE(closestPoint<2>("random", 3000, [&] { return randomStretch<2>(rng); }),
+            1e-12);  // measured 6.5e-16
+  EXPECT_LE(closestPoint<3>("random", 3000, [&] { return randomStretch<3>(rng); }),
+            1e-12);  // measured 4.6e-16
+  EXPECT_LE(closestPoint<3>("fold", 3000, [&] { return foldStretch(rng); }),
+            1e-12);  // measured 5.6e-16
 }
 
 TEST(PdVolumeSpectrum, ThePlusRootsAloneAreNotTheClosestPointForAnIsotropicExpansion) {
@@ -217,8 +234,8 @@ void derivative(int samples) {
   EXPECT_GT(tested[0], 50);
   EXPECT_GT(tested[1], 50);
   EXPECT_LE(jumps, samples / 100);
-  EXPECT_LE(worst[0], 1e-6);  // measured 2D 1.1e-8, 3D 5.8e-8
-  EXPECT_LE(worst[1], 5e-6);  // measured 2D 7.1e-8, 3D 5.3e-7
+  EXPECT_LE(worst[0], 1e-6);  // measured 2D 4.1e-9, 3D 3.5e-8
+  EXPECT_LE(worst[1], 5e-6);  // measured 2D 6.7e-8, 3D 7.1e-7
 }
 
 TEST(PdVolumeSpectrum, DerivativeMatchesDifferencesOnBothBranches) {
