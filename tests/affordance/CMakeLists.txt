@@ -8,7 +8,6 @@ set(affordance_test_defs
   PLUGIN_DIR="${CMAKE_BINARY_DIR}/${SOFTAFFORD_PLUGIN_SUBDIR}"
   AFFORDANCE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
 
-include(GoogleTest)
 file(GLOB affordance_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(src ${affordance_tests})
   get_filename_component(name ${src} NAME_WE)
@@ -20,5 +19,5 @@ foreach(src ${affordance_tests})
                    softafford_plugin_minkowski
                    softafford_plugin_sim_tissue softafford_plugin_distance
                    softafford_plugin_jacobian_transpose softafford_plugin_mpc)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  softafford_gtest_discover_tests(${name})
 endforeach()

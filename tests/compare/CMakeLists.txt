@@ -1,11 +1,10 @@
 # `softafford compare` and `softafford plot`: the t distribution and Welch's test against
 # published and analytic values, the CLI on real short runs and on hand-written run
 # directories, its errors, and the PNG figures.
-include(GoogleTest)
 foreach(name student_t_test welch_test_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE softafford_core GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  softafford_gtest_discover_tests(${name})
 endforeach()
 foreach(name compare_cli_test plot_cli_test)
   add_executable(${name} ${name}.cpp run_directories.cpp
@@ -15,5 +14,5 @@ foreach(name compare_cli_test plot_cli_test)
   target_compile_definitions(${name} PRIVATE SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
                              PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
   add_dependencies(${name} softafford)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  softafford_gtest_discover_tests(${name} PROPERTIES TIMEOUT 300)
 endforeach()

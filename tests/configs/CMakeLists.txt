@@ -50,7 +50,6 @@ set_tests_properties(configs.against_fem.liver configs.against_fem.liver_gravity
 
 # Full runs of the shipped pipelines with their outcome figures asserted (steps, the plant's
 # true final features or marker RMSE, max strain; pipeline_outcome_test.cpp).
-include(GoogleTest)
 add_executable(pipeline_outcome_test pipeline_outcome_test.cpp
                "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
 target_include_directories(pipeline_outcome_test PRIVATE "${PROJECT_SOURCE_DIR}/tests/runtime")
@@ -61,7 +60,8 @@ target_compile_definitions(pipeline_outcome_test PRIVATE
 add_dependencies(pipeline_outcome_test softafford)
 # The liver run takes about 100 s alone on this 2-core host, 290 s beside the rest of the
 # suite (its plant solves 2431 nodes to equilibrium each step); the sanitizer build is slower.
-gtest_discover_tests(pipeline_outcome_test TEST_PREFIX "configs.run." PROPERTIES TIMEOUT 900)
+softafford_gtest_discover_tests(pipeline_outcome_test TEST_PREFIX "configs.run."
+                                PROPERTIES TIMEOUT 900)
 
 # VTK frames of a simulated run: frame 0 (before any action) and one per step.
 add_test(NAME configs.frames.pretension

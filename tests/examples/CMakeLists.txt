@@ -10,7 +10,6 @@ softafford_add_plugin(damped_least_squares SOURCES "${example}/src/plugin.cpp"
                       LIBRARIES example_damped_least_squares_impl
                       OUTPUT_DIRECTORY "${example_plugins}" NO_INSTALL)
 
-include(GoogleTest)
 add_executable(example_damped_least_squares_test "${example}/test/damped_least_squares_test.cpp")
 target_link_libraries(example_damped_least_squares_test PRIVATE example_damped_least_squares_impl
                       SoftAfford::testing GTest::gtest_main)
@@ -18,7 +17,7 @@ target_compile_definitions(example_damped_least_squares_test PRIVATE
                            EXAMPLE_PLUGIN_DIR="${example_plugins}")
 add_dependencies(example_damped_least_squares_test softafford_plugin_damped_least_squares
                  softafford_plugin_pd softafford_plugin_distance)
-gtest_discover_tests(example_damped_least_squares_test TEST_PREFIX "examples.")
+softafford_gtest_discover_tests(example_damped_least_squares_test TEST_PREFIX "examples.")
 
 # Its pipeline end to end through the CLI, the outcome figures asserted.
 add_executable(example_outcome_test example_outcome_test.cpp
@@ -29,4 +28,5 @@ target_compile_definitions(example_outcome_test PRIVATE
                            SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
                            EXAMPLE_DIR="${example}" EXAMPLE_PLUGIN_DIR="${example_plugins}")
 add_dependencies(example_outcome_test softafford softafford_plugin_damped_least_squares)
-gtest_discover_tests(example_outcome_test TEST_PREFIX "examples.run." PROPERTIES TIMEOUT 600)
+softafford_gtest_discover_tests(example_outcome_test TEST_PREFIX "examples.run."
+                                PROPERTIES TIMEOUT 600)

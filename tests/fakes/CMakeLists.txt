@@ -1,7 +1,6 @@
 # The fake bench (issue 12): configs/hardware/ end to end against the fake QTM server and two
 # fake UR controllers (plugins/qualisys/tests, plugins/ur/tests), with a simulated phantom
 # between them (bench_tissue.*), and the reachability of the bench's target pattern.
-include(GoogleTest)
 if(NOT TARGET softafford_plugin_qualisys OR NOT TARGET softafford_plugin_ur
    OR NOT TARGET softafford_plugin_sim_tissue)
   return()
@@ -29,7 +28,7 @@ target_link_libraries(bench_pattern_test PRIVATE SoftAfford::testing yaml-cpp GT
 target_compile_definitions(bench_pattern_test PRIVATE
   CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs/hardware" FAKES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(bench_pattern_test softafford_plugin_sim_tissue softafford_plugin_pd)
-gtest_discover_tests(bench_pattern_test TEST_PREFIX "fakes." PROPERTIES TIMEOUT 300)
+softafford_gtest_discover_tests(bench_pattern_test TEST_PREFIX "fakes." PROPERTIES TIMEOUT 300)
 
 add_executable(bench_pipeline_test bench_pipeline_test.cpp
                "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
@@ -40,5 +39,5 @@ target_compile_definitions(bench_pipeline_test PRIVATE SOFTAFFORD_CLI="$<TARGET_
 add_dependencies(bench_pipeline_test softafford softafford_plugin_qualisys softafford_plugin_ur
                  softafford_plugin_pd softafford_plugin_mpc softafford_plugin_multi_point
                  softafford_plugin_distance softafford_plugin_sim_tissue)
-gtest_discover_tests(bench_pipeline_test TEST_PREFIX "fakes." DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 600)
+softafford_gtest_discover_tests(bench_pipeline_test TEST_PREFIX "fakes."
+                                PROPERTIES TIMEOUT 600)

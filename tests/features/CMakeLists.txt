@@ -9,5 +9,4 @@ target_include_directories(softafford_features_test PRIVATE ${PROJECT_SOURCE_DIR
 target_link_libraries(softafford_features_test PRIVATE
   softafford_distance_impl softafford_angle_impl softafford_multi_point_impl
   SoftAfford::sdk softafford_test_support GTest::gtest_main)
-include(GoogleTest)
-gtest_discover_tests(softafford_features_test)
+softafford_gtest_discover_tests(softafford_features_test)

@@ -10,5 +10,4 @@ add_executable(mesh_tests
 target_link_libraries(mesh_tests PRIVATE SoftAfford::sdk GTest::gtest_main)
 target_compile_definitions(mesh_tests PRIVATE
   SOFTAFFORD_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes")
-include(GoogleTest)
-gtest_discover_tests(mesh_tests)
+softafford_gtest_discover_tests(mesh_tests)

@@ -36,7 +36,6 @@ set(runtime_test_defs
   TEST_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
   PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
-include(GoogleTest)
 file(GLOB runtime_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(src ${runtime_tests})
   get_filename_component(name ${src} NAME_WE)
@@ -46,6 +45,6 @@ foreach(src ${runtime_tests})
   add_dependencies(${name} softafford ${test_plugin_targets} softafford_plugin_badabi softafford_plugin_oldabi
                    softafford_plugin_noentry softafford_plugin_wrongname softafford_plugin_borrowed
                    softafford_plugin_shadowing)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  softafford_gtest_discover_tests(${name})
 endforeach()
 target_link_libraries(model_stage_test PRIVATE softafford_test_support)  # StateHoldingModel

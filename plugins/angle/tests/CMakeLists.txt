@@ -2,5 +2,4 @@
 add_executable(angle_feature_test angle_test.cpp)
 target_link_libraries(angle_feature_test PRIVATE softafford_angle_impl softafford_test_support
                       GTest::gtest_main)
-include(GoogleTest)
-gtest_discover_tests(angle_feature_test)
+softafford_gtest_discover_tests(angle_feature_test)

@@ -1,13 +1,12 @@
 # Tests of the minkowski affordance metric: support functions and ActionSet::contains, the
 # manipulability sets and their Minkowski sums against hand-computed cases, polygon vs
 # support-function agreement, and the plugin's keys (loaded by name; the CLI's errors).
-include(GoogleTest)
 add_executable(softafford_minkowski_test
   action_set_support_test.cpp
   minkowski_evaluation_test.cpp
   minkowski_sets_test.cpp)
 target_link_libraries(softafford_minkowski_test PRIVATE softafford_minkowski_impl GTest::gtest_main)
-gtest_discover_tests(softafford_minkowski_test)
+softafford_gtest_discover_tests(softafford_minkowski_test)
 
 add_executable(softafford_minkowski_plugin_test minkowski_plugin_test.cpp
                "${PROJECT_SOURCE_DIR}/tests/runtime/cli_runner.cpp")
@@ -22,4 +21,4 @@ target_compile_definitions(softafford_minkowski_plugin_test PRIVATE
 add_dependencies(softafford_minkowski_plugin_test softafford softafford_plugin_minkowski
                  softafford_plugin_test_model softafford_plugin_test_world
                  softafford_plugin_test_feature softafford_plugin_test_controller)
-gtest_discover_tests(softafford_minkowski_plugin_test TEST_PREFIX "minkowski_plugin.")
+softafford_gtest_discover_tests(softafford_minkowski_plugin_test TEST_PREFIX "minkowski_plugin.")

@@ -1,25 +1,24 @@
 # Tests of the MPC library: closed-form references, binding bounds, gradients by finite
 # differences, and the strain Jacobian composition on the PD model.
-include(GoogleTest)
 add_executable(softafford_mpc_test
   horizon_cost_test.cpp
   mpc_solver_test.cpp
   strain_rows_test.cpp)
 target_link_libraries(softafford_mpc_test PRIVATE softafford_mpc_impl GTest::gtest_main)
-gtest_discover_tests(softafford_mpc_test)
+softafford_gtest_discover_tests(softafford_mpc_test)
 
 # On the PD model (the strain Jacobian the wiring will compute, one MPC step against the model).
 add_executable(softafford_mpc_pd_test strain_jacobian_pd_test.cpp)
 target_link_libraries(softafford_mpc_pd_test PRIVATE softafford_mpc_impl softafford_pd_impl
                       GTest::gtest_main)
-gtest_discover_tests(softafford_mpc_pd_test)
+softafford_gtest_discover_tests(softafford_mpc_pd_test)
 
 # The `mpc` plugin loaded by name on the pd model with the distance feature (SoftAfford::testing).
 add_executable(softafford_mpc_plugin_test mpc_controller_test.cpp)
 target_link_libraries(softafford_mpc_plugin_test PRIVATE SoftAfford::testing GTest::gtest_main)
 add_dependencies(softafford_mpc_plugin_test softafford_plugin_mpc softafford_plugin_pd
                  softafford_plugin_distance)
-gtest_discover_tests(softafford_mpc_plugin_test TEST_PREFIX "mpc_plugin.")
+softafford_gtest_discover_tests(softafford_mpc_plugin_test TEST_PREFIX "mpc_plugin.")
 
 # The MPC pipelines run through the CLI, outcome figures asserted (configs.run.mpc.*).
 add_executable(mpc_pipeline_outcome_test mpc_pipeline_outcome_test.cpp
@@ -32,7 +31,8 @@ target_compile_definitions(mpc_pipeline_outcome_test PRIVATE
 add_dependencies(mpc_pipeline_outcome_test softafford softafford_plugin_mpc softafford_plugin_pd
                  softafford_plugin_sim_tissue softafford_plugin_distance softafford_plugin_angle
                  softafford_plugin_multi_point softafford_plugin_adaptive)
-gtest_discover_tests(mpc_pipeline_outcome_test TEST_PREFIX "configs.run.mpc." PROPERTIES TIMEOUT 900)
+softafford_gtest_discover_tests(mpc_pipeline_outcome_test TEST_PREFIX "configs.run.mpc."
+                                PROPERTIES TIMEOUT 900)
 
 # Experiment 4: the multi-point pipelines under mpc and under adaptive, 5 seeds each, and
 # softafford compare's Welch test of the tracking error (configs.run.multi_point.*).
@@ -45,5 +45,5 @@ target_compile_definitions(multi_point_comparison_test PRIVATE
                            PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(multi_point_comparison_test softafford softafford_plugin_mpc softafford_plugin_pd
                  softafford_plugin_sim_tissue softafford_plugin_multi_point softafford_plugin_adaptive)
-gtest_discover_tests(multi_point_comparison_test TEST_PREFIX "configs.run.multi_point."
-                     PROPERTIES TIMEOUT 900)
+softafford_gtest_discover_tests(multi_point_comparison_test TEST_PREFIX "configs.run.multi_point."
+                                PROPERTIES TIMEOUT 900)

@@ -2,5 +2,4 @@
 add_executable(multi_point_feature_test multi_point_test.cpp)
 target_link_libraries(multi_point_feature_test PRIVATE softafford_multi_point_impl softafford_test_support
                       GTest::gtest_main)
-include(GoogleTest)
-gtest_discover_tests(multi_point_feature_test)
+softafford_gtest_discover_tests(multi_point_feature_test)

@@ -1,6 +1,5 @@
 # The qualisys sensor plugin: its packet and label parsers (a malformed-packet corpus), and
 # the source against the fake QTM server (fake_qtm.*, here) on 127.0.0.1.
-include(GoogleTest)
 find_package(Threads REQUIRED)
 
 if(NOT TARGET softafford_fake_qtm)  # tests/fakes may have added it (it is added first)
@@ -12,13 +11,13 @@ endif()
 add_executable(qualisys_parser_test qtm_packet_test.cpp qtm_labels_test.cpp)
 target_link_libraries(qualisys_parser_test PRIVATE softafford_qualisys_parser softafford_fake_qtm
                       GTest::gtest_main)
-gtest_discover_tests(qualisys_parser_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60)
+softafford_gtest_discover_tests(qualisys_parser_test TEST_PREFIX "qualisys.")
 
 add_executable(qualisys_source_test qualisys_source_test.cpp qualisys_unlabelled_test.cpp)
 target_link_libraries(qualisys_source_test PRIVATE softafford_qualisys_impl softafford_fake_qtm
                       softafford_core GTest::gtest_main)
-gtest_discover_tests(qualisys_source_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 120)
+softafford_gtest_discover_tests(qualisys_source_test TEST_PREFIX "qualisys."
+                                PROPERTIES TIMEOUT 120)
 
 # The fuzz target over its seed corpus with the normal compiler (scripts/fuzz fuzzes it).
 if(NOT SOFTAFFORD_FUZZ)
@@ -45,6 +44,6 @@ if(TARGET softafford AND TARGET softafford_plugin_test_actuator)
   add_dependencies(qualisys_run_test softafford softafford_plugin_qualisys
                    softafford_plugin_test_actuator softafford_plugin_test_feature
                    softafford_plugin_test_controller)
-  gtest_discover_tests(qualisys_run_test TEST_PREFIX "qualisys." DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 180)
+  softafford_gtest_discover_tests(qualisys_run_test TEST_PREFIX "qualisys."
+                                  PROPERTIES TIMEOUT 180)
 endif()

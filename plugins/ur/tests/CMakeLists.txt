@@ -6,14 +6,13 @@ if(NOT TARGET softafford_fake_ur)
   target_link_libraries(softafford_fake_ur PUBLIC softafford_ur_impl Threads::Threads)
 endif()
 
-include(GoogleTest)
 foreach(name ur_protocol_test ur_frames_test ur_actuator_test)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE softafford_ur_impl softafford_fake_ur softafford_core
                         GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     UR_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/corpus/rtde")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+  softafford_gtest_discover_tests(${name} PROPERTIES TIMEOUT 120)
 endforeach()
 
 # The fuzz target over its seed corpus with the normal compiler (scripts/fuzz fuzzes it).
@@ -40,4 +39,4 @@ target_compile_definitions(ur_run_test PRIVATE
   UR_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
 add_dependencies(ur_run_test softafford softafford_plugin_ur softafford_plugin_test_sensor
                  softafford_plugin_test_feature softafford_plugin_test_controller)
-gtest_discover_tests(ur_run_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 180)
+softafford_gtest_discover_tests(ur_run_test PROPERTIES TIMEOUT 180)
