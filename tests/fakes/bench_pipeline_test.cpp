@@ -34,13 +34,14 @@ BenchRun runOnBench(BenchRig& rig, const std::string& config, const std::string&
   // The files' time limits are the real bench's (0.2-0.25 s); a loaded test machine stalls a
   // process for longer (measured at load 16 on 2 cores: 0.33-0.38 s, ending the run with the
   // stale-sensor or stalled-RTDE fault). Those faults have their own tests (plugins/ur/tests,
-  // plugins/qualisys/tests); here the limits are generous so that the loop is what is tested.
+  // plugins/qualisys/tests); here the wall-clock limits are 5 s (13x those stalls) so that the
+  // loop is what is tested. The programs' watchdog (the file's 0.25 s) runs on the fake arms'
+  // ManualClock (BenchRig::arm_clock), which stands still: no stall can fire it.
   for (const std::string& set :
-       {std::string("limits.sensor_timeout=3.0"), std::string("sensor.frame_timeout=3.0")})
+       {std::string("limits.sensor_timeout=5.0"), std::string("sensor.frame_timeout=5.0")})
     args.insert(args.end(), {"--set", set});
   for (std::size_t i = 0; i < rig.arms.size(); ++i)
-    for (const char* key : {"].stale_timeout=3.0", "].watchdog=1.0"})
-      args.insert(args.end(), {"--set", "actuators[" + std::to_string(i) + key});
+    args.insert(args.end(), {"--set", "actuators[" + std::to_string(i) + "].stale_timeout=5.0"});
   run.cli = test::runCli(args, 300);
   run.summary = test::readJson(run.out + "/summary.json");
   return run;

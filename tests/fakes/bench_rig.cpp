@@ -57,6 +57,7 @@ BenchRig::BenchRig(const std::string& config, const std::string& tissue_yaml) {
     const Eigen::Vector3d base = frame.pointToBase(rest);
     FakeUrOptions options;
     options.initial_pose = {base[0], base[1], base[2], 0.0, 3.14159, 0.0};
+    options.clock = &arm_clock;
     arms.push_back(std::make_unique<FakeUrController>(options));
     bench_arms.push_back({arms.back().get(), frame});
   }

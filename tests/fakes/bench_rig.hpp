@@ -26,6 +26,8 @@ class BenchRig {
   Vector nodePosition(int n) const;
   Vector markerRest() const { return marker_rest_; }
 
+  /// The fake arms' clock (their programs' watchdog): stands still unless a test moves it.
+  ManualClock arm_clock;
   std::vector<std::unique_ptr<FakeUrController>> arms;
   std::unique_ptr<FakeQtm> qtm;
   std::unique_ptr<BenchTissue> tissue;

@@ -21,9 +21,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr std::uint32_t kError = 0, kCommand = 1, kXml = 2, kData = 3, kEvent = 6;
 
-// Reads exactly n bytes within 1 s; false on EOF, error or timeout.
+// Reads exactly n bytes within 5 s (a bound for a client that hangs mid-packet, far above the
+// 0.33-0.38 s a loaded machine stalls a thread for); false on EOF, error or timeout.
 bool readExactly(int fd, std::uint8_t* data, std::size_t n) {
-  const auto deadline = Clock::now() + std::chrono::seconds(1);
+  const auto deadline = Clock::now() + std::chrono::seconds(5);
   std::size_t got = 0;
   while (got < n) {
     pollfd p{fd, POLLIN, 0};

@@ -20,8 +20,12 @@ fakes::FakeQtmOptions bench() {
   return o;
 }
 
+/// The run against the fake. Its limits on the wall clock are far above the stalls of a loaded
+/// machine (0.33-0.38 s measured at load 16 on 2 cores, tests/fakes/bench_pipeline_test.cpp):
+/// the core's sensor_timeout 5 s (the file's 2 s), the driver's frame_timeout 5 s (its default
+/// 0.5 s drops and re-opens the connection) and connect_timeout `connect_timeout`.
 std::vector<std::string> args(const std::string& dir, int port, int max_steps,
-                              const std::string& record) {
+                              const std::string& record, double connect_timeout = 10.0) {
   return {"run",
           std::string(QUALISYS_CONFIG_DIR) + "/qualisys_bench.yaml",
           "--out",
@@ -34,7 +38,13 @@ std::vector<std::string> args(const std::string& dir, int port, int max_steps,
           "--set",
           "max_steps=" + std::to_string(max_steps),
           "--set",
-          "actuators[0].record=" + record};
+          "actuators[0].record=" + record,
+          "--set",
+          "limits.sensor_timeout=5",
+          "--set",
+          "sensor.frame_timeout=5",
+          "--set",
+          "sensor.connect_timeout=" + std::to_string(connect_timeout)};
 }
 
 std::vector<std::string> lines(const std::string& path) {
@@ -87,9 +97,8 @@ TEST(QualisysRun, AnUnreachableServerEndsTheRunWithStatus3BeforeAnyCommand) {
     port = gone.port();
   }  // closed: connections are refused
   const std::string dir = test::freshDir("qualisys_unreachable");
-  std::vector<std::string> a = args(dir, port, 30, dir + "/record.txt");
-  a.insert(a.end(), {"--set", "sensor.connect_timeout=0.5"});
-  const test::CliResult r = test::runCli(a);
+  // connect_timeout 0.5 s: a refused connection fails at once, long before it.
+  const test::CliResult r = test::runCli(args(dir, port, 30, dir + "/record.txt", 0.5));
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_NE(r.err.find("qualisys: connecting to 127.0.0.1:" + std::to_string(port)),
             std::string::npos)

@@ -25,11 +25,17 @@ FakeQtmOptions threeLabels() {
   return o;
 }
 
+/// The driver's limits on the wall clock, unless `extra` sets them (the tests of those limits):
+/// frame_timeout 5 s and connect_timeout 10 s, far above the stalls of a loaded machine
+/// (0.33-0.38 s measured at load 16 on 2 cores, tests/fakes/bench_pipeline_test.cpp), so that
+/// no test sees a connection dropped or a handshake timed out because of the load.
 Value params(int port, const std::string& extra = "", const std::string& labels = "[front, back]") {
+  std::string limits;
+  if (extra.find("frame_timeout") == std::string::npos) limits += "  frame_timeout: 5.0\n";
+  if (extra.find("connect_timeout") == std::string::npos) limits += "  connect_timeout: 10\n";
   const std::string yaml = "sensor:\n  port: " + std::to_string(port) + "\n  labels: " + labels +
-                           "\n  frequency: 200\n"
-                           "  frame_timeout: 1.0\n  reconnect_min: 0.02\n  reconnect_max: 0.1\n" +
-                           extra;
+                           "\n  frequency: 200\n  reconnect_min: 0.02\n  reconnect_max: 0.1\n" +
+                           limits + extra;
   Value root = core::parseYamlString(yaml, "qualisys.yaml");
   std::vector<Diagnostic> out;
   qualisysSchema()->validate(*root.find("sensor"), "qualisys", out);
@@ -204,19 +210,20 @@ TEST(QualisysSource, ReconnectsAfterADroppedConnection) {
 
 TEST(QualisysSource, AStalledStreamKeepsItsLastFrameAndAges) {
   FakeQtm fake(threeLabels());
-  auto s = make(fake.port());
+  // frame_timeout 2 s: 5x the stalls of a loaded machine (params), so the drop is the stall's.
+  auto s = make(fake.port(), "  frame_timeout: 2.0\n");
   s->start();
   ASSERT_TRUE(FakeQtm::waitFor([&] { return frames(*s) >= 2; }));
   fake.setStalled(true);
   // Stalled: the frame counter stops; the client drops the silent connection after
-  // frame_timeout (1 s) and keeps trying.
+  // frame_timeout (2 s) and keeps trying.
   ASSERT_TRUE(FakeQtm::waitFor([&] { return s->stats().connection_losses >= 1; }));
   const auto a = s->latest(100.0);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const auto b = s->latest(100.0);
   ASSERT_TRUE(a && b);
   EXPECT_EQ(a->frame, b->frame);
-  EXPECT_GE(100.0 - a->timestamp, 1.0);          // at least frame_timeout old
+  EXPECT_GE(100.0 - a->timestamp, 2.0);          // at least frame_timeout old
   EXPECT_GE(a->timestamp - b->timestamp, 0.05);  // it keeps ageing: the core's timeout fires
   fake.setStalled(false);
   const auto resumed = frames(*s);
@@ -237,8 +244,9 @@ TEST(QualisysSource, AServerThatNeverStreamsIsARuntimeFaultAtStart) {
   FakeQtm fake(threeLabels());
   fake.setStalled(true);  // handshake fine, no frame
   // connect_timeout also bounds each handshake reply: 0.3 s was too short at load 16 on two
-  // cores (the fault was 'waiting for a packet: timed out', in the handshake).
-  auto s = make(fake.port(), "  connect_timeout: 1.5\n");
+  // cores (the fault was 'waiting for a packet: timed out', in the handshake); 3 s is 8x the
+  // stalls measured there.
+  auto s = make(fake.port(), "  connect_timeout: 3.0\n");
   const std::string fault = startFault(*s);
   EXPECT_NE(fault.find("no 3D frame arrived within connect_timeout"), std::string::npos) << fault;
   EXPECT_FALSE(s->latest(0.0));

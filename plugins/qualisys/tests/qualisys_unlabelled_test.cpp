@@ -30,9 +30,12 @@ FakeQtmOptions unlabelled() {
   return o;
 }
 
+// frame_timeout 5 s and connect_timeout 10 s: far above the stalls of a loaded machine
+// (qualisys_source_test.cpp, params), so no connection is dropped because of the load.
 Value params(int port, const std::string& extra) {
   const std::string yaml = "sensor:\n  port: " + std::to_string(port) +
-                           "\n  frequency: 200\n  frame_timeout: 1.0\n" + extra;
+                           "\n  frequency: 200\n  frame_timeout: 5.0\n  connect_timeout: 10\n" +
+                           extra;
   Value root = core::parseYamlString(yaml, "qualisys.yaml");
   std::vector<Diagnostic> out;
   qualisysSchema()->validate(*root.find("sensor"), "qualisys", out);

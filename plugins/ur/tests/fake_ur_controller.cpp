@@ -91,6 +91,15 @@ std::optional<std::string> fieldType(const std::string& name) {
 
 }  // namespace
 
+double ManualClock::now() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return t_;
+}
+void ManualClock::advance(double seconds) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  t_ += seconds;
+}
+
 FakeUrController::FakeUrController(FakeUrOptions options)
     : options_(options), pose_(options.initial_pose), start_ns_(monotonicNs()) {
   rtde_listen_ = listenLoopback(rtde_port_);
@@ -107,8 +116,11 @@ FakeUrController::~FakeUrController() {
   close(script_listen_);
 }
 
-double FakeUrController::now() const {
+double FakeUrController::steadyNow() const {
   return static_cast<double>(monotonicNs() - start_ns_) * 1e-9;
+}
+double FakeUrController::now() const {
+  return options_.clock ? options_.clock->now() : steadyNow();
 }
 
 void FakeUrController::disconnect() {
@@ -159,6 +171,20 @@ int FakeUrController::stateSent() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return sent_;
 }
+bool FakeUrController::waitForArmStep(double timeout_s) const {
+  // stepArm reads the clock and counts under mutex_: a count above this one is a later step.
+  std::int64_t steps;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    steps = arm_steps_;
+  }
+  return waitFor(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return arm_steps_ > steps;
+      },
+      timeout_s);
+}
 
 bool FakeUrController::waitFor(const std::function<bool()>& condition, double timeout_s) const {
   const std::int64_t give_up = monotonicNs() + static_cast<std::int64_t>(timeout_s * 1e9);
@@ -177,8 +203,8 @@ void FakeUrController::stopArm(const std::string& reason, double time, double t)
 }
 
 void FakeUrController::stepArm(double t) {
-  if (options_.model_watchdog && program_running_ && following_ && !stop_ && watchdog_s_ &&
-      t - last_change_ > *watchdog_s_)
+  ++arm_steps_;
+  if (program_running_ && following_ && !stop_ && watchdog_s_ && t - last_change_ > *watchdog_s_)
     stopArm("watchdog", last_change_ + *watchdog_s_, t);
 }
 
@@ -199,9 +225,38 @@ void FakeUrController::rtdeLoop() {
   }
 }
 
+namespace {
+
+/// Feeds `bytes` to `splitter` and hands each whole packet to `handle`; false when the bytes
+/// break the framing.
+template <class Handle>
+bool consume(ur::PacketSplitter& splitter, ur::ByteSpan bytes, Handle handle) {
+  splitter.push(bytes);
+  for (;;) {
+    ur::Parsed<ur::Bytes> packet = splitter.next();
+    if (!packet) return splitter.needsMore();
+    handle(*packet.value);
+  }
+}
+
+}  // namespace
+
+// A client that stops, pauses and closes while state packages are in flight resets the
+// connection: the next send fails, but its last packets (the stop) are already here. The
+// arm must see them (seen on a loaded machine: a stop the run sent never reached the fake).
+void FakeUrController::drain(int fd, ur::PacketSplitter& splitter) {
+  std::array<std::uint8_t, 4096> buffer{};
+  for (;;) {
+    const ssize_t n = recv(fd, buffer.data(), buffer.size(), MSG_DONTWAIT);
+    if (n <= 0) return;
+    const ur::ByteSpan bytes(buffer.data(), static_cast<std::size_t>(n));
+    if (!consume(splitter, bytes, [&](const ur::Bytes& p) { handleRequest(fd, p); })) return;
+  }
+}
+
 bool FakeUrController::serveRtde(int fd) {
   ur::PacketSplitter splitter;
-  double next_send = now();
+  double next_send = steadyNow();
   std::array<std::uint8_t, 4096> buffer{};
   while (!quit_) {
     if (disconnect_.exchange(false)) return false;
@@ -212,26 +267,20 @@ bool FakeUrController::serveRtde(int fd) {
       streaming = streaming_;
       period = 1.0 / rate_hz_;
     }
-    const double wait = streaming ? std::clamp(next_send - now(), 0.0, 0.01) : 0.01;
+    const double wait = streaming ? std::clamp(next_send - steadyNow(), 0.0, 0.01) : 0.01;
     pollfd p{fd, POLLIN, 0};
     if (poll(&p, 1, static_cast<int>(std::ceil(wait * 1000))) > 0) {
       const ssize_t n = recv(fd, buffer.data(), buffer.size(), 0);
       if (n <= 0) return false;
-      splitter.push(ur::ByteSpan(buffer.data(), static_cast<std::size_t>(n)));
-      for (;;) {
-        ur::Parsed<ur::Bytes> packet = splitter.next();
-        if (!packet) {
-          if (splitter.needsMore()) break;
-          return false;  // the client broke the framing
-        }
-        handleRequest(fd, *packet.value);
-      }
+      const ur::ByteSpan bytes(buffer.data(), static_cast<std::size_t>(n));
+      if (!consume(splitter, bytes, [&](const ur::Bytes& p) { handleRequest(fd, p); }))
+        return false;  // the client broke the framing
     }
-    const double t = now();
+    const double t = steadyNow();
     ur::Bytes out;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      stepArm(t);
+      stepArm(now());
       if (!streaming_ || t < next_send) continue;
       for (const ur::Bytes& raw : raw_) out.insert(out.end(), raw.begin(), raw.end());
       raw_.clear();
@@ -243,7 +292,10 @@ bool FakeUrController::serveRtde(int fd) {
       next_send += period;
       if (next_send < t - period) next_send = t;
     }
-    if (!out.empty() && !sendAll(fd, out)) return false;
+    if (!out.empty() && !sendAll(fd, out)) {
+      drain(fd, splitter);
+      return false;
+    }
   }
   return false;
 }
@@ -335,7 +387,7 @@ void FakeUrController::handleRequest(int fd, const ur::Bytes& packet) {
       last_heartbeat_ = u.heartbeat;
       last_change_ = t;
     } else {
-      if (options_.model_watchdog && watchdog_s_ && t - last_change_ > *watchdog_s_)
+      if (watchdog_s_ && t - last_change_ > *watchdog_s_)
         return stopArm("watchdog", last_change_ + *watchdog_s_, t);
       if (u.heartbeat != last_heartbeat_) last_heartbeat_ = u.heartbeat, last_change_ = t;
     }

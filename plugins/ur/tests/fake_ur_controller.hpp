@@ -5,10 +5,15 @@
 // The arm model: once a program arrives the runtime state is "playing"; in follow mode
 // (input_int_register_25 = 1) the TCP pose jumps to the commanded target of each update
 // (input_double_register_24..29). The program's watchdog is modelled by the fake's own rule,
-// on the fake's own clock: in follow mode, no new heartbeat (input_int_register_24) within W
+// on the fake's arm clock: in follow mode, no new heartbeat (input_int_register_24) within W
 // seconds stops the arm, W = 1 / the frequency the uploaded program gives rtde_set_watchdog;
 // the stop is recorded at last_update + W (when the program would have stopped it). Mode 2
 // (stop) stops it at once. A stopped arm never moves again.
+//
+// The arm clock (update, stop and state times, the watchdog's rule) is the steady clock by
+// default, or a ManualClock the test advances (FakeUrOptions::clock): then W passes only when
+// the test lets it, never because a loaded machine stalled a thread for longer than W (issue
+// 22). The state stream is paced on the steady clock either way.
 //
 // Fault injection: disconnect, stall (no more state), raw bytes (malformed, short, oversized
 // packets), a protective stop (now or after N follow updates).
@@ -28,14 +33,25 @@
 
 namespace softafford::fakes {
 
+/// A clock that moves only when told to (thread-safe): the test's time for the fake arm.
+class ManualClock {
+ public:
+  double now() const;
+  void advance(double seconds);
+
+ private:
+  mutable std::mutex mutex_;
+  double t_ = 0.0;
+};
+
 struct FakeUrOptions {
   std::array<double, 6> initial_pose{};    ///< TCP pose at start (base frame)
   int protective_stop_after_updates = -1;  ///< protective stop after this many follow updates
   std::uint32_t controller_major = 5;      ///< 5: e-Series (500 Hz cap), 3: CB3 (125 Hz)
   bool accept_v2 = true;                   ///< answer the v2 request with "accepted"
-  /// Model the program's watchdog (above). Off: a test of another stop (a protective stop)
-  /// cannot see the watchdog fire first when the machine stalls the run for longer than W.
-  bool model_watchdog = true;
+  /// The arm clock (above); nullptr: seconds since construction, steady clock. Outlives the
+  /// fake.
+  const ManualClock* clock = nullptr;
 };
 
 /// One input data package as received.
@@ -62,7 +78,7 @@ class FakeUrController {
 
   int rtdePort() const { return rtde_port_; }
   int scriptPort() const { return script_port_; }
-  /// The fake's clock: seconds since construction (steady clock).
+  /// The arm clock (s): FakeUrOptions::clock, or seconds since construction (steady clock).
   double now() const;
 
   // Fault injection.
@@ -80,6 +96,9 @@ class FakeUrController {
   std::optional<double> watchdogSeconds() const;
   double stateRateHz() const;  ///< the rate the client asked for (capped)
   int stateSent() const;       ///< state packages sent so far
+  /// Waits (at most `timeout_s`) until the arm model is stepped again: that step reads the arm
+  /// clock after this call began, so the watchdog's rule has seen the clock's time at the call.
+  bool waitForArmStep(double timeout_s) const;
   /// Polls `condition` every millisecond until it holds or `timeout_s` passes.
   bool waitFor(const std::function<bool()>& condition, double timeout_s) const;
 
@@ -90,6 +109,8 @@ class FakeUrController {
   void handleRequest(int fd, const ur::Bytes& packet);
   void stepArm(double t);  // under mutex_
   void stopArm(const std::string& reason, double time, double t);
+  void drain(int fd, ur::PacketSplitter& splitter);  // handles what the client sent last
+  double steadyNow() const;                          // s since construction (pacing)
   ur::Bytes statePackage();
 
   FakeUrOptions options_;
@@ -116,6 +137,7 @@ class FakeUrController {
   std::uint32_t safety_bits_ = 1, runtime_state_ = 1;
   std::optional<ArmStop> stop_;
   int sent_ = 0;
+  std::int64_t arm_steps_ = 0;
   std::int64_t start_ns_ = 0;
 };
 

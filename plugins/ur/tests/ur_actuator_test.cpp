@@ -1,6 +1,9 @@
 // The ur driver against the fake UR controller on 127.0.0.1 (fake_ur_controller.*): the command
 // stream in the base frame, limits, the watchdog, safety stops, lost and broken streams,
-// stop() from another thread. Every wait is bounded; no duration is asserted.
+// stop() from another thread. Every wait is bounded; no duration is asserted. The fake arm's
+// clock is a ManualClock the tests advance (one control period per command), so the
+// program's watchdog fires only where a test lets W pass; the driver's own limits on the wall
+// clock are far above what a loaded machine stalls a thread for (makeArm).
 #include <gtest/gtest.h>
 
 #include <thread>
@@ -15,6 +18,9 @@ namespace {
 
 using fakes::FakeUrController;
 using fakes::FakeUrOptions;
+using fakes::ManualClock;
+
+constexpr double kDt = 0.01;  // the control period of makeArm's context
 
 // The contact's rest position: tissue (0, 0.05) (2D, plane z = 0) = base (0.45, -0.2, 0.3).
 const std::array<double, 6> kRestPose = {0.45, -0.2, 0.3, 0.0, 3.14159, 0.0};
@@ -30,19 +36,24 @@ Vector disp(double u, double v) {
   return d;
 }
 
-FakeUrOptions atRest() {
+FakeUrOptions atRest(const ManualClock& clock) {
   FakeUrOptions o;
   o.initial_pose = kRestPose;
+  o.clock = &clock;
   return o;
 }
 
-std::unique_ptr<UrActuator> makeArm(const FakeUrController& fake, const std::string& extra = "") {
+/// The driver's wall-clock limits: stale_timeout at its maximum (5 s) and connect_timeout 10 s
+/// (each handshake reply, the first state, the program's start), against stalls of 0.33-0.38 s
+/// measured at load 16 on 2 cores (tests/fakes/bench_pipeline_test.cpp).
+std::unique_ptr<UrActuator> makeArm(const FakeUrController& fake, double stale_timeout = 5.0) {
   const std::string yaml = "host: 127.0.0.1\nrtde_port: " + std::to_string(fake.rtdePort()) +
                            "\nscript_port: " + std::to_string(fake.scriptPort()) +
-                           "\nfrequency: 500\nstale_timeout: 1.0\nwatchdog: 0.2\n" +
-                           test::kTransformYaml + extra;
+                           "\nfrequency: 500\nconnect_timeout: 10\nwatchdog: 0.2\n" +
+                           "stale_timeout: " + std::to_string(stale_timeout) + "\n" +
+                           test::kTransformYaml;
   PluginContext context;
-  context.dt = 0.01;
+  context.dt = kDt;
   auto arm = std::make_unique<UrActuator>(test::urSection(yaml), context);
   arm->configureContacts(2, rest2d());
   return arm;
@@ -58,6 +69,12 @@ bool waitForBeat(const FakeUrController& fake, std::int64_t beat) {
       10.0);
 }
 
+/// One control period on the arm clock, then the command (as the run loop paces them).
+ActuatorStatus step(UrActuator& arm, ManualClock& clock, double u, double v) {
+  clock.advance(kDt);
+  return arm.command(disp(u, v));
+}
+
 bool waitForFault(const UrActuator& arm, const std::string& text) {
   for (int i = 0; i < 10000; ++i) {
     const ActuatorStatus s = arm.status();
@@ -68,7 +85,8 @@ bool waitForFault(const UrActuator& arm, const std::string& text) {
 }
 
 TEST(UrDriver, CommandsReachTheFakeArmInItsBaseFrame) {
-  FakeUrController fake(atRest());
+  ManualClock clock;
+  FakeUrController fake(atRest(clock));
   auto arm = makeArm(fake);
   arm->start();
   ASSERT_EQ(fake.scripts().size(), 1u);
@@ -77,7 +95,7 @@ TEST(UrDriver, CommandsReachTheFakeArmInItsBaseFrame) {
   EXPECT_NEAR(fake.stateRateHz(), 500.0, 1e-12);
   // Five steps of tissue (0.4, 0.2) mm: base R (0.4, 0.2, 0) mm = (-0.2, 0.4, 0) mm each.
   for (int k = 0; k < 5; ++k) {
-    const ActuatorStatus s = arm->command(disp(0.0004, 0.0002));
+    const ActuatorStatus s = step(*arm, clock, 0.0004, 0.0002);
     ASSERT_TRUE(s.ok) << s.fault;
   }
   ASSERT_TRUE(waitForBeat(fake, 6));  // 1 hold + 5 follow updates
@@ -103,7 +121,8 @@ TEST(UrDriver, CommandsReachTheFakeArmInItsBaseFrame) {
 }
 
 TEST(UrDriver, ACommandOutsideTheLimitsIsRefusedAndStopsTheArm) {
-  FakeUrController fake(atRest());
+  ManualClock clock;
+  FakeUrController fake(atRest(clock));
   auto arm = makeArm(fake);
   arm->start();
   ASSERT_TRUE(arm->command(disp(0.0005, 0.0)).ok);
@@ -125,33 +144,42 @@ TEST(UrDriver, ACommandOutsideTheLimitsIsRefusedAndStopsTheArm) {
 }
 
 TEST(UrDriver, TheWorkspaceBoxRefusesATargetOutsideIt) {
-  FakeUrController fake(atRest());
+  ManualClock clock;
+  FakeUrController fake(atRest(clock));
   auto arm = makeArm(fake);
   arm->start();
   // Tissue +v is base -x; the box starts at x = 0.3, 0.15 m away: 150 steps of 1 mm pass
   // the speed limit (0.1 m/s) but the 151st leaves the box.
   int accepted = 0;
   ActuatorStatus s;
-  for (int k = 0; k < 200 && (s = arm->command(disp(0.0, 0.0009))).ok; ++k) ++accepted;
+  for (int k = 0; k < 200 && (s = step(*arm, clock, 0.0, 0.0009)).ok; ++k) ++accepted;
   EXPECT_EQ(accepted, 166);  // 0.45 - 166 * 0.0009 = 0.3006; the next is 0.2997 < 0.3
   EXPECT_NE(s.fault.find("outside the workspace box"), std::string::npos) << s.fault;
 }
 
 TEST(UrDriver, TheWatchdogStopsTheArmWhenCommandsStop) {
-  FakeUrController fake(atRest());
+  ManualClock clock;
+  FakeUrController fake(atRest(clock));
   auto arm = makeArm(fake);
   arm->start();
-  for (int k = 0; k < 3; ++k) ASSERT_TRUE(arm->command(disp(0.0002, 0.0)).ok);
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(step(*arm, clock, 0.0002, 0.0).ok);
   ASSERT_TRUE(waitForBeat(fake, 4));
   const double last_command = fake.updates().back().time;
-  // No more commands: the fake's rule (the program's watchdog) stops the arm.
+  EXPECT_NEAR(last_command, 3 * kDt, 1e-15);  // the arm clock moved with the commands only
+  // No more commands. Just short of W (0.2 s, from the uploaded program) the arm still
+  // follows (a negative control for the rule below) ...
+  clock.advance(0.19);
+  ASSERT_TRUE(fake.waitForArmStep(10.0));
+  EXPECT_FALSE(fake.armStop());
+  // ... just past it the fake's rule (the program's watchdog) stops the arm.
+  clock.advance(0.02);
   ASSERT_TRUE(fake.waitFor([&] { return fake.armStop().has_value(); }, 10.0));
   const fakes::ArmStop stop = *fake.armStop();
   EXPECT_EQ(stop.reason, "watchdog");
-  EXPECT_DOUBLE_EQ(stop.last_update_time, last_command);  // the last command's heartbeat
-  EXPECT_NEAR(stop.time - last_command, 0.2, 1e-9);       // W from the uploaded program
-  EXPECT_GE(stop.detected_time, stop.time);               // never noticed before the rule fires
-  EXPECT_NEAR(fake.pose()[1], -0.2 + 0.0006, 1e-15);      // stopped where it was sent
+  EXPECT_DOUBLE_EQ(stop.last_update_time, last_command);       // the last command's heartbeat
+  EXPECT_NEAR(stop.time - last_command, 0.2, 1e-9);            // W from the uploaded program
+  EXPECT_NEAR(stop.detected_time - last_command, 0.21, 1e-9);  // noticed at the clock's time
+  EXPECT_NEAR(fake.pose()[1], -0.2 + 0.0006, 1e-15);           // stopped where it was sent
   // The driver sees the program end: a fault, and no command moves the arm again.
   EXPECT_TRUE(waitForFault(*arm, "URScript program is not running"));
   EXPECT_FALSE(arm->command(disp(0.0002, 0.0)).ok);
@@ -159,7 +187,8 @@ TEST(UrDriver, TheWatchdogStopsTheArmWhenCommandsStop) {
 }
 
 TEST(UrDriver, AProtectiveStopIsAFaultAndNothingMoreIsSent) {
-  FakeUrController fake(atRest());
+  ManualClock clock;
+  FakeUrController fake(atRest(clock));
   auto arm = makeArm(fake);
   arm->start();
   ASSERT_TRUE(arm->command(disp(0.0002, 0.0)).ok);
@@ -174,7 +203,8 @@ TEST(UrDriver, AProtectiveStopIsAFaultAndNothingMoreIsSent) {
 }
 
 TEST(UrDriver, ALostConnectionIsAFault) {
-  FakeUrController fake(atRest());
+  ManualClock clock;
+  FakeUrController fake(atRest(clock));
   auto arm = makeArm(fake);
   arm->start();
   fake.disconnect();
@@ -183,8 +213,9 @@ TEST(UrDriver, ALostConnectionIsAFault) {
 }
 
 TEST(UrDriver, AStalledStreamIsAFault) {
-  FakeUrController fake(atRest());
-  auto arm = makeArm(fake);
+  ManualClock clock;
+  FakeUrController fake(atRest(clock));
+  auto arm = makeArm(fake, 2.0);  // 2 s: fires within the wait, 5x the stalls at load 16
   arm->start();
   ASSERT_TRUE(arm->command(disp(0.0002, 0.0)).ok);
   fake.stall(true);
@@ -193,7 +224,8 @@ TEST(UrDriver, AStalledStreamIsAFault) {
 }
 
 TEST(UrDriver, MalformedPackagesAreRejectedAndABrokenHeaderEndsTheStream) {
-  FakeUrController fake(atRest());
+  ManualClock clock;
+  FakeUrController fake(atRest(clock));
   auto arm = makeArm(fake);
   arm->start();
   // A data package one byte short, one a byte too long, a text message whose length
@@ -216,7 +248,8 @@ TEST(UrDriver, MalformedPackagesAreRejectedAndABrokenHeaderEndsTheStream) {
 }
 
 TEST(UrDriver, StopFromAnotherThreadStopsTheArmForGood) {
-  FakeUrController fake(atRest());
+  ManualClock clock;
+  FakeUrController fake(atRest(clock));
   auto arm = makeArm(fake);
   arm->start();
   ASSERT_TRUE(arm->command(disp(0.0002, 0.0)).ok);
@@ -229,7 +262,8 @@ TEST(UrDriver, StopFromAnotherThreadStopsTheArmForGood) {
 }
 
 TEST(UrDriver, StartRefusesAnArmAwayFromItsContact) {
-  FakeUrOptions o = atRest();
+  ManualClock clock;
+  FakeUrOptions o = atRest(clock);
   o.initial_pose[2] += 0.01;  // 1 cm above where the config puts the contact
   FakeUrController fake(o);
   auto arm = makeArm(fake);
@@ -245,7 +279,8 @@ TEST(UrDriver, StartRefusesAnArmAwayFromItsContact) {
 }
 
 TEST(UrDriver, StartFailsWhenTheControllerRefusesProtocolV2) {
-  FakeUrOptions o = atRest();
+  ManualClock clock;
+  FakeUrOptions o = atRest(clock);
   o.accept_v2 = false;
   FakeUrController fake(o);
   auto arm = makeArm(fake);
@@ -261,7 +296,8 @@ TEST(UrDriver, StartFailsWhenTheControllerRefusesProtocolV2) {
 TEST(UrDriver, StartFailsWhenNothingListens) {
   int port = 0;
   {
-    FakeUrController gone(atRest());
+    ManualClock clock;
+    FakeUrController gone(atRest(clock));
     port = gone.rtdePort();
   }
   const std::string yaml = "host: 127.0.0.1\nrtde_port: " + std::to_string(port) +

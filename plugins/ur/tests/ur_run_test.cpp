@@ -1,6 +1,9 @@
 // `softafford run` with two ur arms against two fake UR controllers on 127.0.0.1: a
 // protective stop ends the run with status 3, the reason in summary.json, every arm stopped
 // and nothing lost from log.csv; SIGINT stops both fake arms through the core's watcher.
+// The fake arms' clock is a ManualClock that stands still during a run, so the program's
+// watchdog never fires because the machine stalled the run; the killed-process test lets W
+// pass after the kill. The driver's stale-state limit is at its maximum (runArgs).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -15,30 +18,14 @@ namespace {
 
 using fakes::FakeUrController;
 using fakes::FakeUrOptions;
+using fakes::ManualClock;
 
-FakeUrOptions atRest(int protective_after = -1) {
+FakeUrOptions atRest(const ManualClock& clock, int protective_after = -1) {
   FakeUrOptions o;
   o.initial_pose = {0.45, -0.2, 0.3, 0.0, 3.14159, 0.0};  // both contacts, each in its base
   o.protective_stop_after_updates = protective_after;
+  o.clock = &clock;
   return o;
-}
-
-/// The same for a test of another stop than the watchdog: the fake does not model the
-/// program's watchdog, so a run stalled by the machine for longer than `watchdog` (seen under
-/// extreme load: the watchdog fired before the 20th command) cannot end it first.
-FakeUrOptions atRestWithoutWatchdog(int protective_after = -1) {
-  FakeUrOptions o = atRest(protective_after);
-  o.model_watchdog = false;
-  return o;
-}
-
-/// Overrides for the same reason: the driver's own stale-state limit at its maximum (5 s).
-std::vector<std::string> tolerantOfStalls(std::vector<std::string> args) {
-  for (const char* set : {"actuators[0].stale_timeout=5", "actuators[1].stale_timeout=5"}) {
-    args.push_back("--set");
-    args.push_back(set);
-  }
-  return args;
 }
 
 /// Waits (at most 10 s) until the fake has read the stop the run sent it: the CLI may exit
@@ -48,6 +35,11 @@ bool stopArrived(const FakeUrController& arm) {
   return arm.waitFor([&] { return arm.armStop().has_value(); }, 10.0);
 }
 
+/// The run against the two fakes. Its limits on the wall clock are far above the stalls of a
+/// loaded machine (0.33-0.38 s measured at load 16 on 2 cores, bench_pipeline_test.cpp): the
+/// driver's stale_timeout at its maximum (5 s, the file's 1 s was seen to end a run), and
+/// max_steps 6000 (60 s) so that only the fault or the signal a test waits for ends the run
+/// (the file's 300 steps end it 3 s in).
 std::vector<std::string> runArgs(const FakeUrController& a, const FakeUrController& b,
                                  const std::string& out) {
   return {"run",
@@ -64,7 +56,13 @@ std::vector<std::string> runArgs(const FakeUrController& a, const FakeUrControll
           "--set",
           "actuators[1].rtde_port=" + std::to_string(b.rtdePort()),
           "--set",
-          "actuators[1].script_port=" + std::to_string(b.scriptPort())};
+          "actuators[1].script_port=" + std::to_string(b.scriptPort()),
+          "--set",
+          "actuators[0].stale_timeout=5",
+          "--set",
+          "actuators[1].stale_timeout=5",
+          "--set",
+          "max_steps=6000"};
 }
 
 int followUpdates(const FakeUrController& fake) {
@@ -74,9 +72,10 @@ int followUpdates(const FakeUrController& fake) {
 }
 
 TEST(UrRun, AProtectiveStopEndsTheRunWithStatus3AndEveryArmStopped) {
-  FakeUrController arm0(atRestWithoutWatchdog(20)), arm1(atRestWithoutWatchdog());
+  ManualClock clock;
+  FakeUrController arm0(atRest(clock, 20)), arm1(atRest(clock));
   const std::string out = test::freshDir("ur-protective") + "/run";
-  const test::CliResult r = test::runCli(tolerantOfStalls(runArgs(arm0, arm1, out)), 120);
+  const test::CliResult r = test::runCli(runArgs(arm0, arm1, out), 120);
   ASSERT_EQ(r.status, 3) << r.out << r.err;
   const YAML::Node summary = test::readJson(out + "/summary.json");
   const std::string reason = summary["stop_reason"].as<std::string>();
@@ -101,21 +100,22 @@ TEST(UrRun, AProtectiveStopEndsTheRunWithStatus3AndEveryArmStopped) {
 }
 
 TEST(UrRun, SigintStopsBothFakeArms) {
-  FakeUrController arm0(atRest()), arm1(atRest());
+  ManualClock clock;
+  FakeUrController arm0(atRest(clock)), arm1(atRest(clock));
   const std::string base = test::freshDir("ur-sigint");
   const std::string out = base + "/run";
   const int pid = test::startCli(runArgs(arm0, arm1, out), base + "/stdout", base + "/stderr");
   const bool moving = arm0.waitFor([&] { return followUpdates(arm0) >= 10; }, 60.0);
-  // Each fake has its own clock (started at its construction): read both at the signal.
-  const double signal_time0 = arm0.now();
-  const double signal_time1 = arm1.now();
+  // The arm clock moves at the signal by 0.1 s (< W: the watchdog stays quiet), so a stop
+  // stamped at or after signal_time reached the fake after the signal.
+  clock.advance(0.1);
+  const double signal_time = clock.now();
   kill(pid, SIGINT);
   const int status = test::waitCli(pid, 60);
   ASSERT_TRUE(moving) << test::readFile(base + "/stderr");
   EXPECT_EQ(status, 130) << test::readFile(base + "/stderr");
   EXPECT_EQ(test::readJson(out + "/summary.json")["stop_reason"].as<std::string>(), "interrupted");
   for (const FakeUrController* arm : {&arm0, &arm1}) {
-    const double signal_time = arm == &arm0 ? signal_time0 : signal_time1;
     ASSERT_TRUE(stopArrived(*arm));
     EXPECT_EQ(arm->armStop()->reason, "stop command");
     EXPECT_GE(arm->armStop()->time, signal_time);
@@ -125,8 +125,6 @@ TEST(UrRun, SigintStopsBothFakeArms) {
     for (const auto& u : updates)
       if (u.mode == 1) last_follow_y = u.target[1];
     EXPECT_NEAR(arm->pose()[1], last_follow_y, 1e-15);
-    std::printf("signal -> fake arm stopped: %.3f ms (fake clock)\n",
-                (arm->armStop()->time - signal_time) * 1e3);
   }
 }
 
@@ -137,12 +135,13 @@ namespace softafford {
 namespace {
 
 TEST(UrRun, ALostConnectionEndsTheRunWithStatus3AndNothingLost) {
-  FakeUrController arm0(atRestWithoutWatchdog()), arm1(atRestWithoutWatchdog());
+  ManualClock clock;
+  FakeUrController arm0(atRest(clock)), arm1(atRest(clock));
   const std::string out = test::freshDir("ur-lost") + "/run";
   std::thread cut([&] {
     if (arm1.waitFor([&] { return followUpdates(arm1) >= 10; }, 60.0)) arm1.disconnect();
   });
-  const test::CliResult r = test::runCli(tolerantOfStalls(runArgs(arm0, arm1, out)), 120);
+  const test::CliResult r = test::runCli(runArgs(arm0, arm1, out), 120);
   cut.join();
   ASSERT_EQ(r.status, 3) << r.out << r.err;
   const YAML::Node summary = test::readJson(out + "/summary.json");
@@ -161,7 +160,8 @@ TEST(UrRun, ALostConnectionEndsTheRunWithStatus3AndNothingLost) {
 }
 
 TEST(UrRun, AKilledProcessIsStoppedByTheProgramsWatchdog) {
-  FakeUrController arm0(atRest()), arm1(atRest());
+  ManualClock clock;
+  FakeUrController arm0(atRest(clock)), arm1(atRest(clock));
   const std::string base = test::freshDir("ur-kill");
   const int pid =
       test::startCli(runArgs(arm0, arm1, base + "/run"), base + "/stdout", base + "/stderr");
@@ -169,15 +169,23 @@ TEST(UrRun, AKilledProcessIsStoppedByTheProgramsWatchdog) {
   kill(pid, SIGKILL);  // no stop(), no pause: only the program's watchdog is left
   EXPECT_EQ(test::waitCli(pid, 60), 128 + SIGKILL);
   ASSERT_TRUE(moving) << test::readFile(base + "/stderr");
+  // The arm clock stood still during the run (every update is stamped 0). Now time passes
+  // with no command: just short of W (0.2 s, the program's) both arms still follow (a negative
+  // control), just past it the program's watchdog stops each.
+  clock.advance(0.19);
+  for (const FakeUrController* arm : {&arm0, &arm1}) {
+    ASSERT_TRUE(arm->waitForArmStep(10.0));
+    EXPECT_FALSE(arm->armStop());
+  }
+  clock.advance(0.02);
   for (const FakeUrController* arm : {&arm0, &arm1}) {
     ASSERT_TRUE(arm->waitFor([&] { return arm->armStop().has_value(); }, 30.0));
     const fakes::ArmStop stop = *arm->armStop();
     EXPECT_EQ(stop.reason, "watchdog");
     const auto updates = arm->updates();
     ASSERT_FALSE(updates.empty());
-    EXPECT_EQ(updates.back().mode, 1);                             // never told to stop
-    EXPECT_DOUBLE_EQ(stop.last_update_time, updates.back().time);  // the last command
-    EXPECT_NEAR(stop.time - stop.last_update_time, 0.2, 1e-9);     // W of the program
+    EXPECT_EQ(updates.back().mode, 1);                          // never told to stop
+    EXPECT_NEAR(stop.time - stop.last_update_time, 0.2, 1e-9);  // W of the program
     EXPECT_NEAR(arm->pose()[1], updates.back().target[1], 1e-15);
   }
 }
