@@ -293,6 +293,30 @@ std::vector<std::uint8_t> FakeQtm::frame() {
       {component(2, markers3D(unlabelled, ids)), component(1, markers3D(markers, {}))});
 }
 
+bool FakeQtm::receive(int fd, bool& streaming, double& rate) {
+  std::uint8_t header[8];
+  if (!readExactly(fd, header, 8)) return false;  // client closed
+  std::uint32_t size = 0;
+  for (int i = 0; i < 4; ++i) size |= static_cast<std::uint32_t>(header[i]) << (8 * i);
+  if (size < 8 || size > (1u << 20)) return false;
+  std::vector<std::uint8_t> body(size - 8);
+  if (!body.empty() && !readExactly(fd, body.data(), body.size())) return false;
+  std::string text(body.begin(), body.end());
+  if (const auto nul = text.find('\0'); nul != std::string::npos) text.resize(nul);
+  return handle(fd, text, streaming, rate);
+}
+
+// A client that sends its last command (StreamFrames Stop) and closes while frames are in
+// flight resets the connection: the next send fails, but the command is already here and is
+// recorded (seen at load 16: the stop never reached the fake's record).
+void FakeQtm::drain(int fd, bool& streaming, double& rate) {
+  for (;;) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 0) <= 0 || !(p.revents & POLLIN)) return;
+    if (!receive(fd, streaming, rate)) return;
+  }
+}
+
 void FakeQtm::serve(int fd) {
   if (!sendPacket(fd, qtmPacket(kCommand, textBody("QTM RT Interface connected")))) return;
   bool streaming = false;
@@ -308,16 +332,7 @@ void FakeQtm::serve(int fd) {
     pollfd p{fd, POLLIN, 0};
     if (::poll(&p, 1, wait_ms) < 0) return;
     if (p.revents & (POLLIN | POLLHUP | POLLERR)) {
-      std::uint8_t header[8];
-      if (!readExactly(fd, header, 8)) return;  // client closed
-      std::uint32_t size = 0;
-      for (int i = 0; i < 4; ++i) size |= static_cast<std::uint32_t>(header[i]) << (8 * i);
-      if (size < 8 || size > (1u << 20)) return;
-      std::vector<std::uint8_t> body(size - 8);
-      if (!body.empty() && !readExactly(fd, body.data(), body.size())) return;
-      std::string text(body.begin(), body.end());
-      if (const auto nul = text.find('\0'); nul != std::string::npos) text.resize(nul);
-      if (!handle(fd, text, streaming, rate)) return;
+      if (!receive(fd, streaming, rate)) return;
       if (streaming && next < Clock::now()) next = Clock::now();
     }
     if (!streaming || Clock::now() < next) continue;
@@ -336,11 +351,11 @@ void FakeQtm::serve(int fd) {
     }
     if (disconnect) return;
     if (!raw.empty()) {
-      if (!sendPacket(fd, raw)) return;
+      if (!sendPacket(fd, raw)) return drain(fd, streaming, rate);
       continue;
     }
     if (stalled) continue;
-    if (!sendPacket(fd, frame())) return;
+    if (!sendPacket(fd, frame())) return drain(fd, streaming, rate);
     ++frames_sent_;
   }
 }

@@ -77,6 +77,8 @@ class FakeQtm {
  private:
   void run();
   void serve(int fd);
+  bool receive(int fd, bool& streaming, double& rate);  // one packet; false: connection over
+  void drain(int fd, bool& streaming, double& rate);    // the packets already here
   bool sendPacket(int fd, const std::vector<std::uint8_t>& packet);
   bool handle(int fd, const std::string& command, bool& streaming, double& rate);
   std::vector<std::uint8_t> frame();
