@@ -55,9 +55,16 @@ TEST(SweepStatistics, SpearmanAndPAgainstReferences) {
   EXPECT_NEAR(s.spearman_rho, -47.0 / 55.0, 1e-12);
   const double t = s.spearman_rho * std::sqrt(8.0 / (1 - s.spearman_rho * s.spearman_rho));
   EXPECT_NEAR(s.spearman_p, referenceTwoSidedP(t, 8.0), 1e-9);  // 0.00163
-  // Negative control: reversing y flips rho's sign, p stays.
+  // Negative controls: y negated reverses every rank, so rho is +47/55 and p the same; y
+  // reversed in order is another pairing, d^2 = 198: rho = 1 - 6 * 198 / 990 = -1/5.
+  std::vector<double> negated;
+  for (double v : y) negated.push_back(-v);
+  const core::SweepStatistics flipped = core::sweepStatistics(x, negated);
+  EXPECT_NEAR(flipped.spearman_rho, 47.0 / 55.0, 1e-12);
+  EXPECT_NEAR(flipped.spearman_p, s.spearman_p, 1e-12);
   std::vector<double> reversed(y.rbegin(), y.rend());
-  EXPECT_GT(core::sweepStatistics(x, reversed).spearman_rho, -0.5);
+  EXPECT_NEAR(core::sweepStatistics(x, reversed).spearman_rho, -0.2, 1e-12);
+  EXPECT_NEAR(referenceRho(x, reversed), -0.2, 1e-12);
 }
 
 TEST(SweepStatistics, ReciprocalFitRecoversItsCoefficients) {

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "cli_runner.hpp"
@@ -12,6 +13,18 @@
 
 namespace softafford::test {
 namespace {
+
+// Two-sided tail of Student's t with df degrees of freedom (any real df > 0): 1 minus Simpson's
+// integral of the density over [-|t|, |t|].
+double referenceTwoSidedP(double t, double df) {
+  const double c = std::exp(std::lgamma((df + 1) / 2) - std::lgamma(df / 2)) / std::sqrt(df * M_PI);
+  const auto density = [&](double x) { return c * std::pow(1 + x * x / df, -(df + 1) / 2); };
+  const int n = 20000;
+  const double h = std::abs(t) / n;
+  double sum = density(0.0) + density(std::abs(t));
+  for (int k = 1; k < n; ++k) sum += density(k * h) * (k % 2 ? 4 : 2);
+  return 1.0 - 2.0 * sum * h / 3.0;
+}
 
 class CompareRealRuns : public ::testing::Test {
  protected:
@@ -86,8 +99,14 @@ TEST_F(CompareRealRuns, WelchBetweenGroupsOfRealRuns) {
   EXPECT_NEAR(w["mean_b"].as<double>(), mb, 1e-9 * mb);
   EXPECT_NEAR(w["t"].as<double>(), (ma - mb) / std::sqrt(va + vb), 1e-6);
   EXPECT_NEAR(w["df"].as<double>(), std::pow(va + vb, 2) / (va * va + vb * vb), 1e-6);
+  // p against the two-sided tail of Student's t integrated here (Simpson, independent of the
+  // core's incomplete beta) at the t and df just computed; printed, bound 1e-9 absolute.
+  const double t = (ma - mb) / std::sqrt(va + vb);
+  const double df = std::pow(va + vb, 2) / (va * va + vb * vb);
   const double p = w["p"].as<double>();
-  EXPECT_TRUE(p > 0.0 && p <= 1.0) << p;
+  std::printf("welch final_loss: t %.6g, df %.6g, p %.6g (reference %.6g)\n", t, df, p,
+              referenceTwoSidedP(t, df));
+  EXPECT_NEAR(p, referenceTwoSidedP(t, df), 1e-9);
   EXPECT_EQ(out["welch"]["steps"]["note"].as<std::string>(),
             "both groups have zero variance: the test is undefined");  // 15 steps each
   EXPECT_TRUE(out["welch"]["steps"]["p"].IsNull());

@@ -1,7 +1,10 @@
 // `softafford plot`: PNG files (magic bytes, > 1 kB) for real short runs and hand-written ones
-// overlaid, the tracking-error figure only when a log has the column, and its errors.
+// overlaid, each run's curve colour in its panels (decoded pixels), the tracking-error figure
+// only when a log has the column, and its errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -44,6 +47,60 @@ TEST(Plot, TrackingErrorFigureWhenLogged) {
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* name : {"loss", "max_strain", "tracking_error", "actions", "overview"})
     EXPECT_TRUE(isPng(out + "/" + name + ".png")) << r.out;
+}
+
+/// A log of 40 rows whose loss, strain and action norms are scaled by `scale` (two runs then
+/// draw separate curves) and whose loss is zero when `no_loss` (not drawn on a log axis).
+std::string scaledLog(double scale, bool no_loss) {
+  std::string log = "step,t,loss,max_strain,action0_x,action0_y,action1_x,action1_y\n";
+  char row[160];
+  for (int k = 0; k < 40; ++k) {
+    std::snprintf(row, sizeof(row), "%d,%.2f,%.6g,%.6f,%.6g,0,%.6g,0\n", k, 0.01 * k,
+                  no_loss ? 0.0 : scale * 1e-5 * std::exp(-0.1 * k),
+                  1.0 + scale * 0.3 * (1.0 - std::exp(-0.05 * k)),
+                  scale * 2e-4 * std::exp(-0.03 * k), scale * 1e-4);
+    log += row;
+  }
+  return log;
+}
+
+// The figures show the curves: in overview.png (2 x 2 panels: loss, max strain, actions, the
+// fourth off without tracking error) each run's line colour (matplotlib's tab10 0 and 1) fills
+// pixels in each of its three panels, and none in the empty one; a run whose loss is zero has
+// no loss curve (and no legend entry there). Decoded by matplotlib's PNG reader.
+TEST(Plot, EachRunsCurvesAreDrawnInTheirPanels) {
+  if (!haveMatplotlib()) GTEST_SKIP() << "skipped: /usr/bin/python3 has no matplotlib";
+  const std::string a = writtenRun("curves_a", "mpc", std::nullopt);
+  const std::string b = writtenRun("curves_b", "jacobian_transpose", std::nullopt);
+  writeFile(a + "/log.csv", scaledLog(1.0, false));
+  writeFile(b + "/log.csv", scaledLog(0.3, false));
+  const std::vector<Rgb> tab10 = {{31, 119, 180}, {255, 127, 14}};
+  const std::string out = freshDir("plots-curves");
+  ASSERT_EQ(runCli({"plot", a, b, "--out", out}).status, 0);
+  const auto both = colourPixels(out + "/overview.png", tab10, 2, 2);
+  ASSERT_EQ(both.size(), 4u);
+  for (int panel = 0; panel < 4; ++panel)
+    std::printf("panel %d: run a %ld px, run b %ld px\n", panel, both[panel][0], both[panel][1]);
+  // Measured (1200 x 800 px, tolerance 30 per channel): run a 770, 743, 1375 px, run b 770,
+  // 671, 1273 px in the loss, strain and action panels, 0 in the fourth; bound 400 (a legend
+  // sample alone is a few dozen).
+  for (int panel : {0, 1, 2}) {
+    EXPECT_GT(both[panel][0], 400) << "panel " << panel;
+    EXPECT_GT(both[panel][1], 400) << "panel " << panel;
+  }
+  EXPECT_EQ(both[3][0], 0);
+  EXPECT_EQ(both[3][1], 0);
+  // Negative control: run b with a zero loss: no orange in the loss panel (measured 0; run a
+  // 811), still in the others.
+  writeFile(b + "/log.csv", scaledLog(0.3, true));
+  const std::string out2 = freshDir("plots-curves-noloss");
+  ASSERT_EQ(runCli({"plot", a, b, "--out", out2}).status, 0);
+  const auto one = colourPixels(out2 + "/overview.png", tab10, 2, 2);
+  ASSERT_EQ(one.size(), 4u);
+  std::printf("run b without loss: loss panel a %ld px, b %ld px\n", one[0][0], one[0][1]);
+  EXPECT_GT(one[0][0], 400);
+  EXPECT_EQ(one[0][1], 0);
+  EXPECT_GT(one[1][1], 400);
 }
 
 TEST(PlotErrors, MissingRunPiecesAndUsage) {

@@ -33,3 +33,14 @@ target_compile_definitions(softafford_adaptive_runs_test PRIVATE
                            PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 add_dependencies(softafford_adaptive_runs_test softafford softafford_plugin_adaptive softafford_plugin_mpc)
 gtest_discover_tests(softafford_adaptive_runs_test PROPERTIES TIMEOUT 600)
+
+# Every key of the `adaptive` schema reaches the law (the plugin against AdaptiveController
+# built from the key's settings, and against the default), and the Broyden update converges on
+# a plant that changes after the probes where the frozen estimate does not (AdaptiveKeys.*).
+add_executable(softafford_adaptive_keys_test adaptive_keys_test.cpp)
+target_link_libraries(softafford_adaptive_keys_test PRIVATE softafford_adaptive_impl
+                      SoftAfford::testing GTest::gtest_main)
+target_compile_definitions(softafford_adaptive_keys_test
+                           PRIVATE ADAPTIVE_PLUGIN_DIR="$<TARGET_FILE_DIR:softafford_plugin_adaptive>")
+add_dependencies(softafford_adaptive_keys_test softafford_plugin_adaptive)
+gtest_discover_tests(softafford_adaptive_keys_test)

@@ -68,5 +68,40 @@ TEST(AdaptiveRuns, SetupMdsInitialEstimateStallsOnMultiPoint) {
   EXPECT_GT(at(r.summary, "true_marker_rmse_m"), 5e-4);
 }
 
+// The update does the work (issue 28: with the Broyden update switched off every other
+// adaptive claim still passed, the probes did it). J_hat starts as minus the identity
+// (initial_estimate identity, initial_value -1: every action pushes its markers the wrong way)
+// on the 2D multi-point task; Broyden's update (normalized, k = 0.5) learns the plant and
+// converges, the same estimate frozen (update_min_action 1 m: no update) drives the markers
+// away. Measured (seed 1): updated achieved in 160 steps (seeds 2, 3: 181, 185), true marker
+// RMSE 5.1e-5 m, 2 s; frozen after 80 steps loss 6.07e-5 from 1.62e-6 (37 x; true RMSE 5.5 mm),
+// 1.8 s (longer frozen runs deform the sheet so far that they take a minute). Bounds: 130-200
+// steps, RMSE below 1e-4 m, the frozen loss above 10 x its start.
+TEST(AdaptiveRuns, TheUpdateLearnsAPlantTheInitialEstimateGetsWrong) {
+  const std::vector<std::string> wrong = {"--set", "controller.use=adaptive",
+                                          "--set", "controller.adaptive.initial_estimate=identity",
+                                          "--set", "controller.adaptive.initial_value=-1",
+                                          "--set", "controller.adaptive.update=normalized",
+                                          "--set", "controller.adaptive.update_gain=0.5"};
+  std::vector<std::string> updated = wrong;
+  updated.insert(updated.end(), {"--set", "max_steps=210"});
+  const Outcome u = run("paper/multi_point_2d.yaml", 1, updated);
+  ASSERT_EQ(u.cli.status, 0) << u.cli.err;
+  EXPECT_EQ(u.summary["stop_reason"].as<std::string>(), "feature_error_below");
+  const int steps = u.summary["steps"].as<int>();
+  EXPECT_GE(steps, 130);
+  EXPECT_LE(steps, 200);
+  EXPECT_LT(at(u.summary, "true_marker_rmse_m"), 1e-4);
+  std::vector<std::string> frozen = wrong;
+  frozen.insert(frozen.end(),
+                {"--set", "controller.adaptive.update_min_action=1.0", "--set", "max_steps=80"});
+  const Outcome f = run("paper/multi_point_2d.yaml", 1, frozen);
+  EXPECT_EQ(f.cli.status, 1) << f.cli.err;
+  EXPECT_EQ(f.summary["stop_reason"].as<std::string>(), "max_steps");
+  std::printf("updated: %d steps; frozen: loss %.3e from %.3e\n", steps,
+              at(f.summary, "final_loss"), at(f.summary, "initial_loss"));
+  EXPECT_GT(at(f.summary, "final_loss"), 10.0 * at(f.summary, "initial_loss"));
+}
+
 }  // namespace
 }  // namespace softafford

@@ -47,3 +47,12 @@ add_dependencies(multi_point_comparison_test softafford softafford_plugin_mpc so
                  softafford_plugin_sim_tissue softafford_plugin_multi_point softafford_plugin_adaptive)
 gtest_discover_tests(multi_point_comparison_test TEST_PREFIX "configs.run.multi_point."
                      PROPERTIES TIMEOUT 900)
+
+# Every key of the `mpc` schema reaches the solver: the plugin's plan with the key set against
+# MpcSolver's for the same hand-built problem, and against the default's (mpc_keys.*).
+add_executable(softafford_mpc_keys_test mpc_keys_test.cpp)
+target_link_libraries(softafford_mpc_keys_test PRIVATE softafford_mpc_impl SoftAfford::testing
+                      GTest::gtest_main)
+add_dependencies(softafford_mpc_keys_test softafford_plugin_mpc softafford_plugin_pd
+                 softafford_plugin_distance)
+gtest_discover_tests(softafford_mpc_keys_test TEST_PREFIX "mpc_keys.")
