@@ -26,8 +26,13 @@ FUZZ_SECONDS ?= 25
 # AddressSanitizer + UBSan in a small instrumented build of just them
 # (scripts/test-hardware-asan, build-asan-hw/); HW_ASAN=0 skips it.
 HW_ASAN ?= 1
+# ctest counts a skipped test as passed in its percentage; scripts/report-skipped-tests names
+# them afterwards (SOFTAFFORD_FAIL_ON_SKIP=1: a skip fails `make test`).
 test: build
-	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 600
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS) --timeout 600 \
+	  --output-junit $(abspath $(BUILD_DIR))/Testing/ctest-junit.xml; status=$$?; \
+	  ./scripts/report-skipped-tests $(BUILD_DIR)/Testing/ctest-junit.xml || status=1; \
+	  exit $$status
 	@if [ "$(HW_ASAN)" != 0 ]; then ./scripts/test-hardware-asan; fi
 	@if [ "$(FUZZ_SECONDS)" != 0 ]; then ./scripts/fuzz $(FUZZ_SECONDS); fi
 

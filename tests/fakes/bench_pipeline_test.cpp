@@ -60,18 +60,20 @@ TEST(BenchPipeline, MultiPointReachesThePatternThroughQualisysAndTwoUrArms) {
   const int steps = s["steps"].as<int>();
   std::printf("multi_point_bench: %d steps, %d phantom updates, final loss %g\n", steps,
               rig.tissue->updates(), s["final_loss"].as<double>());
-  // Measured 34 steps (the same plant simulated without the hardware path: 35).
-  EXPECT_GT(steps, 15);
-  EXPECT_LT(steps, 70);
+  // Measured 34-36 steps over five runs (the same plant simulated without the hardware path:
+  // 35); bound 28-45.
+  EXPECT_GE(steps, 28);
+  EXPECT_LE(steps, 45);
   // The phantom's true markers (no mocap noise) at the pattern: the stop bound is 0.1 mm on
-  // the measured markers (10 um noise); measured worst 1.4e-5 m, bound 1.5e-4.
+  // the measured markers (10 um noise); measured worst 9.7e-6 to 2.4e-5 m over five runs,
+  // bound 5e-5.
   const std::vector<double> target = asVector(s["target_kappa"]);
   const Vector truth = rig.tissue->trueMarkers();
   ASSERT_EQ(truth.size(), 12);
   double worst = 0.0;
   for (Index i = 0; i < 12; ++i) worst = std::max(worst, std::abs(truth[i] - target[i]));
   std::printf("multi_point_bench: phantom's worst marker coordinate error %.3g m\n", worst);
-  EXPECT_LT(worst, 1.5e-4);
+  EXPECT_LT(worst, 5e-5);
   // Both arms followed, and were stopped by the run's end.
   ASSERT_TRUE(stopped(*rig.arms[0]));
   ASSERT_TRUE(stopped(*rig.arms[1]));
@@ -93,9 +95,10 @@ TEST(BenchPipeline, PretensionStretchesByFifteenPercentThroughQualisysAndTwoUrAr
   const double d = (truth.segment(2, 2) - truth.segment(0, 2)).norm();
   std::printf("pretension_bench: %d steps, %d phantom updates, true stretch %.5f\n", steps,
               rig.tissue->updates(), d / d0);
-  // Measured 113 steps (the same plant simulated without the hardware path: 111).
-  EXPECT_GT(steps, 60);
-  EXPECT_LT(steps, 250);
+  // Measured 110-113 steps over five runs (the same plant simulated without the hardware
+  // path: 111); bound 95-135.
+  EXPECT_GE(steps, 95);
+  EXPECT_LE(steps, 135);
   // x 1.15 of the distance (target latched from the mean of 10 noisy frames): the stop bound
   // 0.1 mm is 0.0054 of the 18.4 mm rest distance; measured 1.15077, bound 0.006.
   EXPECT_NEAR(d / d0, 1.15, 0.006);

@@ -1,6 +1,8 @@
-// Optional: the real meshes in ../shared/meshes (skipped when the folder is absent).
+// Optional: the real meshes in ../shared/meshes or $SOFTAFFORD_SHARED_MESHES (each test reports
+// "skipped", not "passed", when its mesh is absent).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "softafford/mesh_io.hpp"
@@ -10,8 +12,12 @@
 namespace softafford {
 namespace {
 
+// The folder: $SOFTAFFORD_SHARED_MESHES if set, else the one CMake names.
 std::string sharedMesh(const std::string& name) {
-  const std::filesystem::path path = std::filesystem::path(SOFTAFFORD_SHARED_MESHES) / name;
+  const char* env = std::getenv("SOFTAFFORD_SHARED_MESHES");
+  const std::filesystem::path folder =
+      env != nullptr && *env != '\0' ? env : SOFTAFFORD_SHARED_MESHES;
+  const std::filesystem::path path = folder / name;
   return std::filesystem::exists(path) ? path.string() : std::string();
 }
 

@@ -66,9 +66,11 @@ TEST(RunLoop, ModelBasedPipelineConvergesAndWritesEveryOutput) {
   EXPECT_EQ(r.summary["plugins"]["model"].as<std::string>(), "test_model");
   EXPECT_EQ(r.summary["plugins"]["controller"].as<std::string>(), "test_controller");
   EXPECT_FALSE(r.summary["version"]["commit"].as<std::string>().empty());
+  // Measured 7 steps (the 4 mm offset at a 1 mm bound, then the 0.5 gain's contraction to the
+  // 1e-5 m stop; the toy plugins have no noise); bound 6-9.
   const int steps = r.summary["steps"].as<int>();
-  EXPECT_GT(steps, 3);
-  EXPECT_LT(steps, 400);
+  EXPECT_GE(steps, 6);
+  EXPECT_LE(steps, 9);
   // Every feature component within its bound: both markers within 1e-5 m of their targets.
   EXPECT_LT(r.summary["marker_rmse_m"].as<double>(), 1e-5);
   EXPECT_LT(r.summary["final_loss"].as<double>(), 2 * 0.5 * 4 * 1e-10);

@@ -123,7 +123,7 @@ TEST(MpcStrainLimit, Contacts77And118ConvergeUnderTheLimit) {
   const int steps = r.summary["steps"].as<int>();
   EXPECT_GE(steps, 50);  // measured 59
   EXPECT_LE(steps, 75);
-  EXPECT_LT(trueFeatureError(r), 1e-4);  // measured 1.0e-5 m
+  EXPECT_LT(trueFeatureError(r), 3e-5);  // measured 9.5e-6 m; bound 3e-5
   EXPECT_LE(largest(r.world_strain), 1.4);
   EXPECT_NEAR(largest(r.world_strain), 1.221, 0.03);  // measured 1.2209
 }
@@ -138,10 +138,15 @@ TEST(MpcAngle, ReachesTheCosineWithTheLegsKept) {
   EXPECT_GE(steps, 55);  // measured 67
   EXPECT_LE(steps, 85);
   const YAML::Node truth = r.summary["true_final_kappa"], target = r.summary["target_kappa"];
-  // Measured true errors: cosine 2.6e-4, legs 4.6e-6 and 1.6e-5 m.
-  EXPECT_LT(std::abs(truth[0].as<double>() - 0.78), 1e-3);
-  EXPECT_LT(std::abs(truth[1].as<double>() - target[1].as<double>()), 1e-4);
-  EXPECT_LT(std::abs(truth[2].as<double>() - target[2].as<double>()), 1e-4);
+  std::printf("angle_mpc true errors: cosine %.3e, legs %.3e %.3e m\n",
+              std::abs(truth[0].as<double>() - 0.78),
+              std::abs(truth[1].as<double>() - target[1].as<double>()),
+              std::abs(truth[2].as<double>() - target[2].as<double>()));
+  // Measured true errors: cosine 2.63e-4, legs 4.6e-6 and 1.61e-5 m; bounds 6e-4, 1.2e-5 and
+  // 4e-5 (about 2.5 x).
+  EXPECT_LT(std::abs(truth[0].as<double>() - 0.78), 6e-4);
+  EXPECT_LT(std::abs(truth[1].as<double>() - target[1].as<double>()), 1.2e-5);
+  EXPECT_LT(std::abs(truth[2].as<double>() - target[2].as<double>()), 4e-5);
   EXPECT_NEAR(largest(r.world_strain), 1.347, 0.03);  // measured 1.3469, limit 1.4
 }
 
@@ -187,10 +192,14 @@ TEST(MpcSurfaceBending, ReducesTheLossByMoreThan99PercentUnderTheLimit) {
   const int steps = r.summary["steps"].as<int>();
   EXPECT_GE(steps, 55);  // measured 65
   EXPECT_LE(steps, 80);
-  // Loss 7.11e-5 -> 9.0e-10 m^2 (measured reduction 99.9987 %); the plant's true loss too.
+  std::printf("surface_bending_mpc: loss ratio %.3e, true loss ratio %.3e, true RMSE %.3e m\n",
+              r.summary["final_loss"].as<double>() / r.summary["initial_loss"].as<double>(),
+              trueLossRatio(r), r.summary["true_marker_rmse_m"].as<double>());
+  // Loss 7.11e-5 -> 9.0e-10 m^2 (measured ratio 1.27e-5, bound 3e-5); the plant's true loss
+  // too (measured ratio 5.17e-6, true RMSE 13.6 um; bound 1.5e-5).
   EXPECT_NEAR(r.summary["initial_loss"].as<double>(), 7.105e-5, 1e-7);
-  EXPECT_LT(r.summary["final_loss"].as<double>(), 1e-4 * r.summary["initial_loss"].as<double>());
-  EXPECT_LT(trueLossRatio(r), 1e-4);  // measured 1.3e-6 (true RMSE 13.6 um)
+  EXPECT_LT(r.summary["final_loss"].as<double>(), 3e-5 * r.summary["initial_loss"].as<double>());
+  EXPECT_LT(trueLossRatio(r), 1.5e-5);
   EXPECT_LT(r.summary["true_marker_rmse_m"].as<double>(), 3e-5);
   ASSERT_EQ(r.world_strain.size(), static_cast<std::size_t>(steps));
   EXPECT_LE(largest(r.world_strain), 1.4);
