@@ -6,7 +6,8 @@ set(affordance_test_defs
   SOFTAFFORD_CLI="$<TARGET_FILE:softafford>"
   TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
   PLUGIN_DIR="${CMAKE_BINARY_DIR}/${SOFTAFFORD_PLUGIN_SUBDIR}"
-  AFFORDANCE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs")
+  AFFORDANCE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/configs"
+  PROJECT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 file(GLOB affordance_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 foreach(src ${affordance_tests})
