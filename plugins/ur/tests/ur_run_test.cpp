@@ -153,7 +153,12 @@ TEST(UrRun, ALostConnectionEndsTheRunWithStatus3AndNothingLost) {
   const int steps = summary["steps"].as<int>();
   EXPECT_GE(steps, 10);
   EXPECT_EQ(test::lineCount(out + "/log.csv"), steps + 1);
-  ASSERT_TRUE(stopArrived(arm0));
+  // Still seen at 4 busy loops (1 in 38 runs; issue 22): what the fake got, to find out why.
+  ASSERT_TRUE(stopArrived(arm0)) << r.err << "arm 0: " << arm0.updates().size()
+                                 << " updates, the last of mode "
+                                 << (arm0.updates().empty() ? -1 : arm0.updates().back().mode)
+                                 << "; " << followUpdates(arm0) << " follow updates, " << steps
+                                 << " steps";
   // Arm 0 is commanded before arm 1 in each step: it also got the failing step's command.
   EXPECT_EQ(followUpdates(arm0), steps + 1);
   EXPECT_EQ(arm0.armStop()->reason, "stop command");
