@@ -60,6 +60,7 @@ TEST(PretensionJt, AchievesTheTaskWithItsMeasuredFigures) {
 // The world's solver failures are counted in summary.json (the warning says so): with one
 // Newton iteration to 1e-14 m every substep fails (4 control steps x 5 substeps = 20); as
 // configured (20 iterations to 1e-9 m) none does. Four steps do not achieve the task (exit 1).
+// With world.fail_on_unconverged the first failing substep is a runtime fault (exit 3).
 TEST(WorldSolver, UnconvergedSubstepsAreCountedInTheSummary) {
   const std::vector<std::string> short_run = {"--set", "max_steps=4"};
   const Outcome as_configured = runToTheEnd("paper/strain_limit_adaptive.yaml", short_run);
@@ -72,6 +73,11 @@ TEST(WorldSolver, UnconvergedSubstepsAreCountedInTheSummary) {
   ASSERT_EQ(r.cli.status, 1) << r.cli.err;
   EXPECT_EQ(r.summary["unconverged_world_steps"].as<int>(), 20);
   EXPECT_NE(r.cli.err.find("unconverged_world_steps"), std::string::npos) << r.cli.err;
+  // world.fail_on_unconverged: the first such substep is a runtime fault (exit 3) instead.
+  failing.insert(failing.end(), {"--set", "world.fail_on_unconverged=true"});
+  const Outcome fault = runToTheEnd("paper/strain_limit_adaptive.yaml", failing);
+  EXPECT_EQ(fault.cli.status, 3) << fault.cli.err;
+  EXPECT_NE(fault.cli.err.find("did not converge"), std::string::npos) << fault.cli.err;
 }
 
 TEST(LiverRetraction, AchievesTheTaskWithItsMeasuredFigures) {
