@@ -18,9 +18,12 @@
 #include <softafford/testing/control_input_builder.hpp>
 #include <softafford/testing/plugin_loader.hpp>
 
+#include "descriptor_function.hpp"
+
 namespace softafford {
 namespace {
 
+using mpc::DescriptorFunction;
 using testing::ControlInputBuilder;
 using testing::PluginLoader;
 
@@ -31,18 +34,6 @@ constexpr const char* kModel = R"(
   youngs_modulus: 1.0e4
   poisson_ratio: 0.4
 )";
-
-// The core's FeatureStack for one feature: kappa(s), dkappa/ds(s) (ControlInput::features).
-class DescriptorFunction : public FeatureFunction {
- public:
-  explicit DescriptorFunction(const FeatureDescriptor& f) : f_(f) {}
-  int size() const override { return f_.size(); }
-  Vector value(const Vector& s) const override { return f_.value(s); }
-  Matrix jacobian(const Vector& s) const override { return f_.jacobian(s); }
-
- private:
-  const FeatureDescriptor& f_;
-};
 
 constexpr double kActionBound = 2e-4;  // m per contact per step (0.02 m/s at 10 ms)
 

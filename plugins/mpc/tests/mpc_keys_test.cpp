@@ -23,6 +23,8 @@
 #include <softafford/testing/control_input_builder.hpp>
 #include <softafford/testing/plugin_loader.hpp>
 
+#include "descriptor_function.hpp"
+
 #include "mpc_controller.hpp"
 #include "mpc_solver.hpp"
 #include "strain_rows.hpp"
@@ -38,17 +40,6 @@ constexpr const char* kModel = R"(
   poisson_ratio: 0.4
 )";
 constexpr double kActionBound = 2e-4;  // m per contact per step
-
-class DescriptorFunction : public FeatureFunction {
- public:
-  explicit DescriptorFunction(const FeatureDescriptor& f) : f_(f) {}
-  int size() const override { return f_.size(); }
-  Vector value(const Vector& s) const override { return f_.value(s); }
-  Matrix jacobian(const Vector& s) const override { return f_.jacobian(s); }
-
- private:
-  const FeatureDescriptor& f_;
-};
 
 /// One key's case: the plugin's section, the strain limit of the scene (relative to the
 /// strain after the pre-stretch) and what the key means for the hand-built problem.
