@@ -36,7 +36,8 @@ constexpr const char* kHelp =
     "With `contacts: auto` the contacts checked are those the affordance ranking picks (as\n"
     "`run` does; printed). A pipeline without a `model:` (e.g. a model-free controller) gets\n"
     "its world's model checked (world.model, contacts resolved to its nearest nodes; printed).\n"
-    "Prints the verdict and its figures; the whole report is DIR/check.json.\n"
+    "Prints the verdict and its figures; the whole report is DIR/check.json (with\n"
+    "model_section and contact_nodes: what was checked).\n"
     "Exit status 0 when every check passed its bound, 1 otherwise (FAILED: a derivative is\n"
     "wrong; inconclusive: the reference did not converge), 2 config error.\n";
 
@@ -159,7 +160,8 @@ int commandCheckModel(int argc, char** argv) {
     const ModelUnderCheck under_check = modelUnderCheck(config, registry);
     const Value& section = *under_check.section;
     auto model = registry.create<DeformationModel>(section, PluginKind::DeformationModel);
-    model->setContacts(contactNodes(under_check, *model, root));
+    const NodeList contact_nodes = contactNodes(under_check, *model, root);
+    model->setContacts(contact_nodes);
     // The reference: a second instance from the same section (checkModel converges it).
     auto reference = registry.create<DeformationModel>(section, PluginKind::DeformationModel);
 
@@ -169,7 +171,13 @@ int commandCheckModel(int argc, char** argv) {
     const std::string dir =
         args.out_dir ? *args.out_dir : core::freshRunDirectory(root.getString("name") + "-check");
     std::filesystem::create_directories(dir);
-    std::string json = core::checkModelJson(report);
+    // Which section was checked, at which model nodes (contacts: auto, the world's model).
+    core::JsonWriter checked;
+    checked.beginObject().field("model_section", under_check.source).key("contact_nodes");
+    checked.beginArray();
+    for (int node : contact_nodes) checked.value(node);
+    checked.endArray().endObject();
+    std::string json = mergeJsonObjects(core::checkModelJson(report), checked.str());
     bool against_converged = true;
     if (args.against) {
       core::JsonWriter extra;

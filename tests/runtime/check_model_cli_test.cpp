@@ -262,6 +262,9 @@ TEST(CheckModelCli, AnAffordancePipelineIsCheckedAtTheRankingsContacts) {
   ASSERT_TRUE(c.json.IsMap());
   EXPECT_EQ(c.json["verdict"].as<std::string>(), "passed");
   EXPECT_EQ(c.json["contacts"].as<int>(), 2);
+  EXPECT_EQ(c.json["model_section"].as<std::string>(), "model");
+  EXPECT_EQ(c.json["contact_nodes"][0].as<int>(), 113);
+  EXPECT_EQ(c.json["contact_nodes"][1].as<int>(), 115);
   EXPECT_EQ(c.json["nodes"].as<int>(), 121);
   EXPECT_LT(number(c.json["jacobian_fd_max_rel_error"]["step"]), 1e-7);
 }
@@ -277,6 +280,7 @@ TEST(CheckModelCli, WithoutAModelTheWorldsModelIsChecked) {
   EXPECT_EQ(c.json["verdict"].as<std::string>(), "passed");
   EXPECT_EQ(c.json["nodes"].as<int>(), 441);
   EXPECT_EQ(c.json["contacts"].as<int>(), 2);
+  EXPECT_EQ(c.json["model_section"].as<std::string>(), "world.model");
 }
 
 // The terminal gets the verdict and its figures; the JSON stays in check.json.
