@@ -1,5 +1,5 @@
-// Optional: the real meshes in ../shared/meshes or $SOFTAFFORD_SHARED_MESHES (each test reports
-// "skipped", not "passed", when its mesh is absent).
+// Optional: real SOFA meshes from an optional meshes folder beside the checkout, or from
+// $SOFTAFFORD_SHARED_MESHES (each test reports "skipped", not "passed", when its mesh is absent).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
